@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(bboe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(BBOE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BBOE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(BBOE_WITH_OMPL "Build the OMPL peers when OMPL is found" ON)
+option(BBOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(third_party_configs/dependencies.cmake)
+include(third_party_configs/bboe_helpers.cmake)
+
+# Includes are spelled from the repository root: "framework/world/world.h".
+include_directories(${PROJECT_SOURCE_DIR})
+
+if(BBOE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+# CGAL asks for this with GCC to keep its exact predicates correct.
+add_compile_options(-frounding-math)
+
+if(BBOE_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+add_subdirectory(framework)
+add_subdirectory(systems)
+add_subdirectory(strategies)
+add_subdirectory(experiments)
+add_subdirectory(tests)
+
+# The one library every executable, test and benchmark links.
+add_library(bboe_all INTERFACE)
+target_link_libraries(bboe_all INTERFACE bboe_framework bboe_systems bboe_strategies bboe_experiments)
+add_library(bboe::bboe ALIAS bboe_all)
+
+add_executable(bboe framework/cli/main.cc)
+target_link_libraries(bboe PRIVATE bboe_cli)

@@ -1,0 +1,11 @@
+# Each sub-folder owns one library; bboe_framework joins them.
+add_subdirectory(world)
+add_subdirectory(scenario)
+add_subdirectory(solution)
+add_subdirectory(validation)
+add_subdirectory(drawing)
+add_subdirectory(bundle)
+add_subdirectory(cli)
+
+add_library(bboe_framework INTERFACE)
+target_link_libraries(bboe_framework INTERFACE bboe_world bboe_scenario bboe_solution bboe_validation bboe_drawing bboe_bundle)

@@ -1,0 +1,1 @@
+add_library(bboe_bundle INTERFACE)  # placeholder until its sources land

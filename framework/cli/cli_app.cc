@@ -1,0 +1,55 @@
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "framework/cli/cli_context.h"
+#include "framework/core/input_error.h"
+#include "systems/system_registry.h"
+
+namespace bboe {
+
+std::function<void()> guarded(CliContext& ctx, std::function<int()> body) {
+  return [&ctx, body = std::move(body)] {
+    try {
+      ctx.exit_code = body();
+    } catch (const InputError& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      ctx.exit_code = 2;
+    }
+  };
+}
+
+int runCli(int argc, char** argv) {
+  CliContext ctx;
+  ctx.systems = &builtinSystems();
+
+  CLI::App app{"BBoE: kinodynamic motion planning with bundles of edges"};
+  app.require_subcommand(1);
+  app.add_option("--threads", ctx.threads, "Worker threads for TBB-parallel work (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+
+  addListCommand(app, ctx);
+  addScenarioCommands(app, ctx);
+  addValidateCommand(app, ctx);
+  addBundleCommands(app, ctx);
+
+  std::unique_ptr<tbb::global_control> thread_limit;
+  app.parse_complete_callback([&] {
+    if (ctx.threads > 0) {
+      thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                          static_cast<std::size_t>(ctx.threads));
+    }
+  });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return ctx.exit_code;
+}
+
+}  // namespace bboe

@@ -1,0 +1,31 @@
+#pragma once
+// What every `bboe` subcommand shares. Each command file adds its subcommand(s) to the app and
+// reports through exit codes: 0 success, 1 ran but no (valid) solution, 2 bad input.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace bboe {
+
+class SystemRegistry;
+
+struct CliContext {
+  const SystemRegistry* systems = nullptr;
+  int threads = 0;  // --threads, global; 0 means all cores
+  int exit_code = 0;
+};
+
+// Wraps a command body: InputError becomes "error: <file>: <field>: <message>" and exit 2.
+std::function<void()> guarded(CliContext& ctx, std::function<int()> body);
+
+// Each adds its subcommand(s); listed once in cli_app.cc.
+void addListCommand(CLI::App& app, CliContext& ctx);
+void addScenarioCommands(CLI::App& app, CliContext& ctx);
+void addValidateCommand(CLI::App& app, CliContext& ctx);
+void addBundleCommands(CLI::App& app, CliContext& ctx);
+
+// Parses argv and runs the chosen subcommand; returns the process exit code.
+int runCli(int argc, char** argv);
+
+}  // namespace bboe

@@ -1,0 +1,8 @@
+// Placeholder until its owner lands the real subcommand; it registers nothing.
+#include "framework/cli/cli_context.h"
+
+namespace bboe {
+
+void addValidateCommand(CLI::App&, CliContext&) {}
+
+}  // namespace bboe

@@ -1,0 +1,1 @@
+add_library(bboe_scenario INTERFACE)  # placeholder until its sources land

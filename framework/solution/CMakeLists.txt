@@ -1,0 +1,1 @@
+add_library(bboe_solution INTERFACE)  # placeholder until its sources land

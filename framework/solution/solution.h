@@ -1,0 +1,43 @@
+#pragma once
+// The solution file format "bboe-solution/1" (JSON) and its atomic writer.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "framework/core/types.h"
+
+namespace bboe {
+
+struct Segment {
+  Control control;
+  double duration = 0.0;  // seconds, a whole number of dt steps
+  State end;              // the state after applying control for duration from the previous end
+};
+
+struct Solution {
+  std::string scenario;
+  std::string system;
+  std::string planner_name;
+  nlohmann::json planner_params = nlohmann::json::object();
+  std::uint64_t seed = 0;
+  bool solved = false;
+  double time_s = 0.0;
+  double cost = 0.0;  // (x, y) distance travelled, summed over integration steps
+  double dt = 0.1;
+  State start;
+  std::vector<Segment> segments;
+  nlohmann::json statistics = nlohmann::json::object();  // planner statistics, free-form
+};
+
+nlohmann::json solutionToJson(const Solution& solution);
+// Throws InputError naming `source` and the field on any malformed content.
+Solution solutionFromJson(const nlohmann::json& j, const std::string& source);
+Solution loadSolution(const std::string& path);
+// Writes to a temporary file beside `path`, then renames: readers never see half a file.
+void saveSolution(const Solution& solution, const std::string& path);
+
+// Writes `content` to `path` atomically (temporary file, fsync, rename).
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace bboe

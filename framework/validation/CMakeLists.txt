@@ -1,0 +1,1 @@
+add_library(bboe_validation INTERFACE)  # placeholder until its sources land

@@ -1,0 +1,1 @@
+add_library(bboe_world INTERFACE)  # placeholder until its sources land

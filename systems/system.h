@@ -1,0 +1,98 @@
+#pragma once
+// The robot model: dynamics, bounds, distance, footprint and pose transforms.
+// One immutable System is shared by all threads; callers own their scratch memory.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "framework/core/types.h"
+#include "framework/geometry/polygon.h"
+
+namespace bboe {
+
+// The model's numbers, as parsed from its YAML file. Derived systems fill the fields they use.
+struct SystemDescription {
+  std::string name;                 // registry name, e.g. "diff_drive"
+  int state_dim = 0;
+  int control_dim = 0;
+  StateBounds state_bounds;         // x and y are unbounded here: the world bounds them
+  ControlBounds control_bounds;
+  double dt = 0.1;
+  int min_edge_steps = 1;           // bundle edge durations, in whole integration steps
+  int max_edge_steps = 1;
+  std::vector<int> angle_indices;   // components that wrap around (yaw first)
+  State distance_weights;           // per component; x and y share one weight
+  std::vector<std::string> state_names;
+  std::vector<std::string> control_names;
+};
+
+class System {
+ public:
+  explicit System(SystemDescription description);
+  virtual ~System() = default;
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  const std::string& name() const { return d_.name; }
+  int stateDim() const { return d_.state_dim; }
+  int controlDim() const { return d_.control_dim; }
+  const StateBounds& stateBounds() const { return d_.state_bounds; }
+  const ControlBounds& controlBounds() const { return d_.control_bounds; }
+  double dt() const { return d_.dt; }
+  int minEdgeSteps() const { return d_.min_edge_steps; }
+  int maxEdgeSteps() const { return d_.max_edge_steps; }
+  const std::vector<int>& angleIndices() const { return d_.angle_indices; }
+  const State& distanceWeights() const { return d_.distance_weights; }
+  const SystemDescription& description() const { return d_; }
+
+  // The state's time derivative under a constant control.
+  virtual void derivative(const State& x, const Control& u, State& x_dot) const = 0;
+
+  // One classic RK4 step of length dt(); angle components are wrapped into [-pi, pi).
+  State step(const State& x, const Control& u) const;
+
+  // Weighted Euclidean distance with angle wrap-around:
+  // sqrt(sum_i (w_i * delta_i)^2), delta_i the shortest angle difference on angle components.
+  double distance(const State& a, const State& b) const;
+  // Distance between the (x, y) positions only.
+  static double positionDistance(const State& a, const State& b);
+
+  // Pose-invariant coordinates (empty for diff_drive; v, w for the unicycle; the hitch angle
+  // for the car with trailer). The bundle indexes edges by these.
+  virtual int nonPoseDim() const = 0;
+  virtual void nonPoseCoordinates(const State& x, double* out) const = 0;
+
+  // The robot's bodies placed at x. `inflation` grows every body by that margin on each side
+  // (used to make checks on float-rounded poses conservative). `out` keeps its capacity.
+  virtual void footprint(const State& x, Footprint& out, double inflation = 0.0) const = 0;
+  // Radius of the smallest disc centred on (x, y) holding every body, for broad phases.
+  virtual double boundingRadius() const = 0;
+
+  // True when every component is finite and within bounds (x and y are checked by the world).
+  bool stateInBounds(const State& x) const;
+  bool controlInBounds(const Control& u) const;
+
+  // Express a state given relative to pose 0 at `pose`: rotate and translate (x, y), and add
+  // the pose's yaw to every angle component. inverseTransform undoes it.
+  State transform(const State& local, const Pose2& pose) const;
+  State inverseTransform(const State& world, const Pose2& pose) const;
+  static Pose2 poseOf(const State& x) { return {x[0], x[1], x[2]}; }
+
+  // A hash of every model parameter; bundles made for other parameters are refused.
+  std::uint64_t parameterHash() const;
+
+ protected:
+  // Subclasses hash their own extra parameters into this (FNV-1a over the bytes).
+  virtual void hashExtraParameters(std::uint64_t& hash) const = 0;
+  static void hashBytes(std::uint64_t& hash, const void* data, std::size_t size);
+  static void hashDouble(std::uint64_t& hash, double v) { hashBytes(hash, &v, sizeof v); }
+
+  // A rectangle of the given length (along yaw) and width, centred at (cx, cy), grown by inflation.
+  static Polygon orientedBox(double cx, double cy, double yaw, double length, double width, double inflation);
+
+ private:
+  SystemDescription d_;
+};
+
+}  // namespace bboe

@@ -1,0 +1,54 @@
+#pragma once
+// Systems by name. Registration is explicit (registerBuiltinSystems), never static
+// self-registration, which a static library's linker silently drops.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "systems/system.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace bboe {
+
+// Builds a system from its model YAML; throws InputError(source, key, ...) on bad values.
+using SystemFactory = std::function<std::unique_ptr<System>(const YAML::Node& model, const std::string& source)>;
+
+struct SystemEntry {
+  std::string name;
+  std::vector<std::string> aliases;  // e.g. dynobench's "unicycle1_v0"
+  std::string summary;
+  std::string_view default_model_yaml;  // the embedded model file
+  SystemFactory factory;
+};
+
+class SystemRegistry {
+ public:
+  void add(SystemEntry entry);
+  // By name or alias; nullptr when unknown.
+  const SystemEntry* find(const std::string& name_or_alias) const;
+  const std::vector<SystemEntry>& entries() const { return entries_; }
+
+  // The system with its embedded default model, or with a model file's values on top of it.
+  // Throws InputError for an unknown name or a bad model. Defaults are built once and shared.
+  std::shared_ptr<const System> makeDefault(const std::string& name_or_alias) const;
+  std::shared_ptr<const System> makeFromModelFile(const std::string& name_or_alias, const std::string& model_path) const;
+
+ private:
+  std::vector<SystemEntry> entries_;
+  mutable std::map<std::string, std::shared_ptr<const System>> defaults_;
+};
+
+// Registers diff_drive, unicycle and car_with_trailer.
+void registerBuiltinSystems(SystemRegistry& registry);
+
+// The process-wide registry with the built-ins registered (thread-safe initialisation).
+const SystemRegistry& builtinSystems();
+
+}  // namespace bboe

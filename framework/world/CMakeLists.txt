@@ -1,1 +1,9 @@
-add_library(bboe_world INTERFACE)  # placeholder until its sources land
+add_library(bboe_world STATIC
+  obstacle_grid.cc
+  world.cc
+  world_area.cc
+  state_validity_checker.cc)
+target_link_libraries(bboe_world PUBLIC bboe_systems Eigen3::Eigen PRIVATE CGAL::CGAL)
+
+bboe_add_gtest(obstacle_grid_test SOURCES obstacle_grid_test.cc LIBS bboe_world)
+bboe_add_gtest(world_test SOURCES world_test.cc LIBS bboe_world)

@@ -1,5 +1,10 @@
 #pragma once
 // State and motion validity: a system's footprint against a world, plus the state bounds.
+//
+// Motion semantics (pinned by state_validity_checker_test): a motion is valid when the state
+// after every integration step, both ends included, is valid. Nothing is checked between two
+// steps, so an obstacle thinner than one step's travel can be stepped over; planners that need
+// more keep dt small or inflate the footprint.
 
 #include <span>
 
@@ -24,9 +29,10 @@ class StateValidityChecker {
   // Finite, within the system's state bounds, footprint inside the world and collision-free.
   bool isValid(const State& x, ValidityWorkspace& ws) const;
 
-  // Integrates u from x for `steps` steps, checking the state after every step (x itself too).
-  // Returns the number of valid steps taken before the first invalid one; `steps` when all are
-  // valid. `end` receives the last valid state.
+  // Integrates u from x for `steps` steps with System::step, checking x and the state after
+  // every step. Returns the number of steps taken before the first invalid state (`steps` when
+  // all are valid) and sets `end` to the last valid state. When x itself is invalid it returns
+  // 0 with end = x; callers that must tell this from "the first step fails" check isValid(x).
   int propagate(const State& x, const Control& u, int steps, State& end, ValidityWorkspace& ws) const;
 
   const System& system() const { return *system_; }

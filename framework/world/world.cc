@@ -1,0 +1,164 @@
+// World's validity queries. Only predicates are used (orientation, segment intersection,
+// bounded side), so CGAL's Epick kernel answers them exactly on the double coordinates.
+
+#include "framework/world/world.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "framework/core/input_error.h"
+#include "framework/world/obstacle_grid.h"
+
+namespace bboe {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalPoint = Kernel::Point_2;
+using CgalSegment = Kernel::Segment_2;
+
+CgalPoint toCgal(const Point2& p) { return {p.x, p.y}; }
+
+Aabb segmentBox(const CgalPoint& a, const CgalPoint& b) {
+  return {std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())};
+}
+
+bool contains(const Aabb& outer, const Aabb& inner) {
+  return outer.min_x <= inner.min_x && inner.max_x <= outer.max_x && outer.min_y <= inner.min_y &&
+         inner.max_y <= outer.max_y;
+}
+
+// Closed containment; the negated comparisons also reject NaN coordinates.
+bool insideBounds(const Polygon& body, const Aabb& bounds) {
+  return std::all_of(body.vertices.begin(), body.vertices.end(), [&](const Point2& p) {
+    return p.x >= bounds.min_x && p.x <= bounds.max_x && p.y >= bounds.min_y && p.y <= bounds.max_y;
+  });
+}
+
+// Closed containment in a convex polygon of either orientation: p is outside exactly when it is
+// strictly left of one edge and strictly right of another (the edges' signed triangle areas
+// with p sum to the polygon's signed area, so an outside point always sees both signs).
+bool insideConvex(const Polygon& body, const CgalPoint& p) {
+  bool left = false;
+  bool right = false;
+  const std::size_t n = body.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const CGAL::Orientation o = CGAL::orientation(toCgal(body.vertices[i]), toCgal(body.vertices[(i + 1) % n]), p);
+    left = left || o == CGAL::LEFT_TURN;
+    right = right || o == CGAL::RIGHT_TURN;
+  }
+  return !(left && right);
+}
+
+}  // namespace
+
+namespace world_internal {
+// An obstacle in the form the exact test wants: CGAL points plus per-edge boxes, so edges far
+// from the body skip the segment predicate.
+struct ObstacleShape {
+  std::vector<CgalPoint> vertices;
+  std::vector<Aabb> edge_boxes;  // edge i runs from vertex i to vertex i + 1 (cyclically)
+  Aabb box;
+};
+}  // namespace world_internal
+using world_internal::ObstacleShape;
+
+struct World::Impl {
+  std::vector<ObstacleShape> shapes;
+  ObstacleGrid grid;
+};
+
+namespace {
+
+ObstacleShape makeShape(const Polygon& polygon) {
+  ObstacleShape shape;
+  for (const Point2& p : polygon.vertices) shape.vertices.push_back(toCgal(p));
+  const std::size_t n = shape.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) shape.edge_boxes.push_back(segmentBox(shape.vertices[i], shape.vertices[(i + 1) % n]));
+  shape.box = polygon.boundingBox();
+  return shape;
+}
+
+// True when the convex body and the obstacle share at least one point. Either some boundary
+// edges intersect (touching included), or one polygon lies wholly inside the other.
+bool touchesOrOverlaps(const Polygon& body, const Aabb& body_box, const ObstacleShape& obstacle) {
+  const std::size_t body_n = body.vertices.size();
+  const std::size_t obstacle_n = obstacle.vertices.size();
+  for (std::size_t j = 0; j < obstacle_n; ++j) {
+    if (!obstacle.edge_boxes[j].overlaps(body_box)) continue;
+    const CgalSegment edge(obstacle.vertices[j], obstacle.vertices[(j + 1) % obstacle_n]);
+    for (std::size_t i = 0; i < body_n; ++i) {
+      const CgalSegment body_edge(toCgal(body.vertices[i]), toCgal(body.vertices[(i + 1) % body_n]));
+      if (CGAL::do_intersect(body_edge, edge)) return true;
+    }
+  }
+  // No boundary contact: each polygon is wholly inside or wholly outside the other, so one
+  // vertex decides; the box tests skip the cases that cannot be containment.
+  if (contains(obstacle.box, body_box) &&
+      CGAL::bounded_side_2(obstacle.vertices.begin(), obstacle.vertices.end(), toCgal(body.vertices.front()),
+                           Kernel()) != CGAL::ON_UNBOUNDED_SIDE) {
+    return true;
+  }
+  return contains(body_box, obstacle.box) && insideConvex(body, obstacle.vertices.front());
+}
+
+bool validBounds(const Aabb& b) {
+  return std::isfinite(b.min_x) && std::isfinite(b.min_y) && std::isfinite(b.max_x) && std::isfinite(b.max_y) &&
+         b.min_x < b.max_x && b.min_y < b.max_y;
+}
+
+}  // namespace
+
+World::World(Aabb bounds, std::vector<Polygon> obstacles)
+    : bounds_(bounds), obstacles_(std::move(obstacles)), impl_(std::make_unique<Impl>()) {
+  if (!validBounds(bounds_)) throw InputError("", "bounds", "must be finite with min < max on both axes");
+  std::vector<Aabb> boxes;
+  boxes.reserve(obstacles_.size());
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    Polygon& obstacle = obstacles_[i];
+    if (!isSimplePolygon(obstacle))
+      throw InputError("", "obstacles[" + std::to_string(i) + "]", "not a simple polygon");
+    std::vector<CgalPoint> points;
+    for (const Point2& p : obstacle.vertices) points.push_back(toCgal(p));
+    if (CGAL::orientation_2(points.begin(), points.end(), Kernel()) == CGAL::CLOCKWISE)
+      std::reverse(obstacle.vertices.begin(), obstacle.vertices.end());
+    impl_->shapes.push_back(makeShape(obstacle));
+    boxes.push_back(impl_->shapes.back().box);
+  }
+  impl_->grid = ObstacleGrid(bounds_, std::move(boxes));
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+bool World::isValid(const Footprint& footprint) const {
+  return std::all_of(footprint.bodies.begin(), footprint.bodies.end(), [&](const Polygon& body) { return isValid(body); });
+}
+
+bool World::isValid(const Polygon& body) const {
+  if (!insideBounds(body, bounds_)) return false;
+  const Aabb body_box = body.boundingBox();
+  const bool collides = impl_->grid.anyOf(
+      body_box, [&](int i) { return touchesOrOverlaps(body, body_box, impl_->shapes[static_cast<std::size_t>(i)]); });
+  return !collides;
+}
+
+bool isSimplePolygon(const Polygon& polygon) {
+  if (polygon.vertices.size() < 3) return false;
+  std::vector<CgalPoint> points;
+  points.reserve(polygon.vertices.size());
+  for (const Point2& p : polygon.vertices) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    points.push_back(toCgal(p));
+  }
+  // What Polygon_2::is_simple runs, minus the polygon copy (and a GCC false-positive warning
+  // about its temporary traits object).
+  const Kernel kernel;
+  return CGAL::is_simple_2(points.begin(), points.end(), kernel);
+}
+
+}  // namespace bboe

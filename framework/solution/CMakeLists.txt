@@ -1,1 +1,8 @@
-add_library(bboe_solution INTERFACE)  # placeholder until its sources land
+# The solution file format and its atomic writer.
+add_library(bboe_solution STATIC
+  solution.cc
+  atomic_file.cc
+)
+target_link_libraries(bboe_solution PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen bboe_systems)
+
+bboe_add_gtest(solution_test SOURCES solution_test.cc LIBS bboe_solution)

@@ -1,6 +1,7 @@
 #pragma once
 // The solution file format "bboe-solution/1" (JSON) and its atomic writer.
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -31,7 +32,9 @@ struct Solution {
 };
 
 nlohmann::json solutionToJson(const Solution& solution);
-// Throws InputError naming `source` and the field on any malformed content.
+// Numbers must be finite (time_s, cost and durations also non-negative, dt positive); unknown
+// keys are ignored. Throws InputError naming `source` and the field path, e.g.
+// "segments[3].end", on any malformed content.
 Solution solutionFromJson(const nlohmann::json& j, const std::string& source);
 Solution loadSolution(const std::string& path);
 // Writes to a temporary file beside `path`, then renames: readers never see half a file.

@@ -69,7 +69,8 @@ class System {
   // Radius of the smallest disc centred on (x, y) holding every body, for broad phases.
   virtual double boundingRadius() const = 0;
 
-  // True when every component is finite and within bounds (x and y are checked by the world).
+  // True when every component is finite and within bounds (x and y are checked by the world)
+  // and the system's own constraints (satisfiesStateConstraints) hold.
   bool stateInBounds(const State& x) const;
   bool controlInBounds(const Control& u) const;
 
@@ -88,8 +89,15 @@ class System {
   static void hashBytes(std::uint64_t& hash, const void* data, std::size_t size);
   static void hashDouble(std::uint64_t& hash, double v) { hashBytes(hash, &v, sizeof v); }
 
+  // Constraints that couple components, beyond the per-component bounds (e.g. a hitch angle
+  // limit). Called by stateInBounds on a finite, in-bounds state.
+  virtual bool satisfiesStateConstraints(const State& /*x*/) const { return true; }
+
   // A rectangle of the given length (along yaw) and width, centred at (cx, cy), grown by inflation.
   static Polygon orientedBox(double cx, double cy, double yaw, double length, double width, double inflation);
+  // The same rectangle written into `out`, reusing its vertex storage (footprint's hot path).
+  static void placeOrientedBox(Polygon& out, double cx, double cy, double yaw, double length, double width,
+                               double inflation);
 
  private:
   SystemDescription d_;

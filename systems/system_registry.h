@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,7 +42,10 @@ class SystemRegistry {
   std::shared_ptr<const System> makeFromModelFile(const std::string& name_or_alias, const std::string& model_path) const;
 
  private:
+  const SystemEntry& require(const std::string& name_or_alias) const;
+
   std::vector<SystemEntry> entries_;
+  mutable std::mutex defaults_mutex_;  // guards defaults_: planner threads may ask concurrently
   mutable std::map<std::string, std::shared_ptr<const System>> defaults_;
 };
 

@@ -1,0 +1,58 @@
+#include "systems/diff_drive.h"
+
+#include <cmath>
+#include <memory>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+#include "systems/model_reader.h"
+#include "systems/planar_description.h"
+
+namespace bboe {
+
+namespace embedded {
+extern const std::string_view kDiffDriveModelYaml;
+}
+
+DiffDrive::DiffDrive(SystemDescription description, BoxBody body) : System(std::move(description)), body_(body) {}
+
+void DiffDrive::derivative(const State& x, const Control& u, State& x_dot) const {
+  x_dot.resize(3);
+  x_dot[0] = u[0] * std::cos(x[2]);
+  x_dot[1] = u[0] * std::sin(x[2]);
+  x_dot[2] = u[1];
+}
+
+void DiffDrive::footprint(const State& x, Footprint& out, double inflation) const {
+  out.bodies.resize(1);
+  placeOrientedBox(out.bodies[0], x[0], x[1], x[2], body_.length, body_.width, inflation);
+}
+
+void DiffDrive::hashExtraParameters(std::uint64_t& hash) const {
+  hashDouble(hash, body_.length);
+  hashDouble(hash, body_.width);
+}
+
+namespace {
+
+std::unique_ptr<System> makeDiffDrive(const YAML::Node& node, const std::string& source) {
+  const ModelReader model(node, source);
+  model.expectText("dynamics", "unicycle1");
+  model.expectText("shape", "box");
+  SystemDescription d = planarDescription("diff_drive", {"x", "y", "yaw"}, {"v", "w"}, {2});
+  std::tie(d.control_bounds.lower[0], d.control_bounds.upper[0]) = model.interval("min_vel", "max_vel");
+  std::tie(d.control_bounds.lower[1], d.control_bounds.upper[1]) =
+      model.interval("min_angular_vel", "max_angular_vel");
+  readSharedModelValues(model, d);
+  return std::make_unique<DiffDrive>(std::move(d), BoxBody::read(model, "size"));
+}
+
+}  // namespace
+
+SystemEntry diffDriveEntry() {
+  return {"diff_drive", {"unicycle1_v0"}, "first-order unicycle: state (x, y, yaw), control (v, w)",
+          embedded::kDiffDriveModelYaml, makeDiffDrive};
+}
+
+}  // namespace bboe

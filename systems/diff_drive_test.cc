@@ -1,0 +1,69 @@
+#include "systems/diff_drive.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "systems/system_registry.h"
+#include "systems/system_test_support.h"
+
+namespace bboe {
+namespace {
+
+using testing::arcErrorBound;
+using testing::expectStatesNear;
+using testing::integrate;
+using testing::makeControl;
+using testing::makeState;
+
+class DiffDriveTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("diff_drive");
+};
+
+TEST_F(DiffDriveTest, DefaultModelMatchesDynobenchUnicycle1) {
+  EXPECT_EQ(system_->stateDim(), 3);
+  EXPECT_EQ(system_->controlDim(), 2);
+  EXPECT_DOUBLE_EQ(system_->dt(), 0.1);
+  EXPECT_EQ(system_->minEdgeSteps(), 5);
+  EXPECT_EQ(system_->maxEdgeSteps(), 20);
+  EXPECT_EQ(system_->controlBounds().lower, makeControl({-0.5, -0.5}));
+  EXPECT_EQ(system_->controlBounds().upper, makeControl({0.5, 0.5}));
+  EXPECT_EQ(system_->distanceWeights(), makeState({1.0, 1.0, 0.5}));
+  EXPECT_EQ(system_->nonPoseDim(), 0);
+}
+
+TEST_F(DiffDriveTest, ZeroTurnRateDrivesAStraightLine) {
+  const double yaw = 0.7;
+  const double v = 0.4;
+  const int steps = 20;
+  const double t = steps * system_->dt();
+  const State end = integrate(*system_, makeState({1.0, -2.0, yaw}), makeControl({v, 0.0}), steps);
+  expectStatesNear(*system_, end, makeState({1.0 + v * t * std::cos(yaw), -2.0 + v * t * std::sin(yaw), yaw}), 1e-12);
+}
+
+TEST_F(DiffDriveTest, ConstantTurnRateDrivesAnArcOfRadiusVOverW) {
+  const double v = 0.5;
+  const double w = 0.5;
+  const int steps = 10;
+  const double t = steps * system_->dt();
+  const State end = integrate(*system_, makeState({0.0, 0.0, 0.0}), makeControl({v, w}), steps);
+  const double r = v / w;
+  expectStatesNear(*system_, end, makeState({r * std::sin(w * t), r * (1.0 - std::cos(w * t)), w * t}),
+                   arcErrorBound(t, system_->dt(), v, w));
+}
+
+TEST_F(DiffDriveTest, FootprintIsTheBoxCentredOnThePose) {
+  Footprint footprint;
+  system_->footprint(makeState({1.0, 2.0, 0.0}), footprint, 0.1);
+  ASSERT_EQ(footprint.bodies.size(), 1u);
+  const Aabb box = footprint.bodies[0].boundingBox();
+  EXPECT_NEAR(box.min_x, 1.0 - 0.25 - 0.1, 1e-12);
+  EXPECT_NEAR(box.max_x, 1.0 + 0.25 + 0.1, 1e-12);
+  EXPECT_NEAR(box.min_y, 2.0 - 0.125 - 0.1, 1e-12);
+  EXPECT_NEAR(box.max_y, 2.0 + 0.125 + 0.1, 1e-12);
+  EXPECT_NEAR(system_->boundingRadius(), std::hypot(0.25, 0.125), 1e-12);
+}
+
+}  // namespace
+}  // namespace bboe

@@ -1,0 +1,119 @@
+#include "systems/system.h"
+
+#include <cmath>
+#include <utility>
+
+#include "framework/core/angles.h"
+
+namespace bboe {
+
+namespace {
+
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ULL;
+constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
+
+}  // namespace
+
+System::System(SystemDescription description) : d_(std::move(description)) {}
+
+State System::step(const State& x, const Control& u) const {
+  const double h = d_.dt;
+  State k1(d_.state_dim), k2(d_.state_dim), k3(d_.state_dim), k4(d_.state_dim);
+  derivative(x, u, k1);
+  derivative(x + 0.5 * h * k1, u, k2);
+  derivative(x + 0.5 * h * k2, u, k3);
+  derivative(x + h * k3, u, k4);
+  State next = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  for (int a : d_.angle_indices) next[a] = wrapAngle(next[a]);
+  return next;
+}
+
+double System::distance(const State& a, const State& b) const {
+  State delta = a - b;
+  for (int i : d_.angle_indices) delta[i] = angleDifference(a[i], b[i]);
+  return delta.cwiseProduct(d_.distance_weights).norm();
+}
+
+double System::positionDistance(const State& a, const State& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+bool System::stateInBounds(const State& x) const {
+  return x.size() == d_.state_dim && x.allFinite() && d_.state_bounds.contains(x) && satisfiesStateConstraints(x);
+}
+
+bool System::controlInBounds(const Control& u) const {
+  return u.size() == d_.control_dim && u.allFinite() && d_.control_bounds.contains(u);
+}
+
+State System::transform(const State& local, const Pose2& pose) const {
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
+  State world = local;
+  world[0] = pose.x + c * local[0] - s * local[1];
+  world[1] = pose.y + s * local[0] + c * local[1];
+  for (int a : d_.angle_indices) world[a] = wrapAngle(local[a] + pose.yaw);
+  return world;
+}
+
+State System::inverseTransform(const State& world, const Pose2& pose) const {
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
+  const double dx = world[0] - pose.x;
+  const double dy = world[1] - pose.y;
+  State local = world;
+  local[0] = c * dx + s * dy;
+  local[1] = -s * dx + c * dy;
+  for (int a : d_.angle_indices) local[a] = angleDifference(world[a], pose.yaw);
+  return local;
+}
+
+std::uint64_t System::parameterHash() const {
+  std::uint64_t hash = kFnvOffsetBasis;
+  hashBytes(hash, d_.name.data(), d_.name.size());
+  hashBytes(hash, &d_.state_dim, sizeof d_.state_dim);
+  hashBytes(hash, &d_.control_dim, sizeof d_.control_dim);
+  for (int i = 0; i < d_.state_dim; ++i) {
+    hashDouble(hash, d_.state_bounds.lower[i]);
+    hashDouble(hash, d_.state_bounds.upper[i]);
+  }
+  for (int i = 0; i < d_.control_dim; ++i) {
+    hashDouble(hash, d_.control_bounds.lower[i]);
+    hashDouble(hash, d_.control_bounds.upper[i]);
+  }
+  hashDouble(hash, d_.dt);
+  hashBytes(hash, &d_.min_edge_steps, sizeof d_.min_edge_steps);
+  hashBytes(hash, &d_.max_edge_steps, sizeof d_.max_edge_steps);
+  for (int i = 0; i < d_.state_dim; ++i) hashDouble(hash, d_.distance_weights[i]);
+  hashExtraParameters(hash);
+  return hash;
+}
+
+void System::hashBytes(std::uint64_t& hash, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= kFnvPrime;
+  }
+}
+
+Polygon System::orientedBox(double cx, double cy, double yaw, double length, double width, double inflation) {
+  Polygon box;
+  placeOrientedBox(box, cx, cy, yaw, length, width, inflation);
+  return box;
+}
+
+void System::placeOrientedBox(Polygon& out, double cx, double cy, double yaw, double length, double width,
+                              double inflation) {
+  const double half_length = 0.5 * length + inflation;
+  const double half_width = 0.5 * width + inflation;
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  // Corners in the body frame, counter-clockwise from rear right.
+  const double corners[4][2] = {
+      {-half_length, -half_width}, {half_length, -half_width}, {half_length, half_width}, {-half_length, half_width}};
+  out.vertices.resize(4);
+  for (int i = 0; i < 4; ++i) {
+    out.vertices[i] = {cx + c * corners[i][0] - s * corners[i][1], cy + s * corners[i][0] + c * corners[i][1]};
+  }
+}
+
+}  // namespace bboe

@@ -1,0 +1,91 @@
+#include "systems/system_registry.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "framework/core/input_error.h"
+#include "systems/car_with_trailer.h"
+#include "systems/diff_drive.h"
+#include "systems/unicycle.h"
+
+namespace bboe {
+
+namespace {
+
+std::string embeddedSource(const SystemEntry& entry) { return "<embedded>/systems/models/" + entry.name + ".yaml"; }
+
+// The embedded defaults with every key of the user's file on top. Keys the defaults lack are
+// refused, so a typo does not silently leave a default in place.
+YAML::Node loadModelOverDefaults(const SystemEntry& entry, const std::string& model_path) {
+  YAML::Node overrides;
+  try {
+    overrides = YAML::LoadFile(model_path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(model_path, "", fmt::format("cannot read model: {}", e.what()));
+  }
+  if (!overrides.IsMap()) throw InputError(model_path, "", "a model must be a YAML map of key: value");
+  YAML::Node merged = YAML::Load(std::string(entry.default_model_yaml));
+  for (const auto& item : overrides) {
+    const std::string key = item.first.as<std::string>();
+    if (!merged[key]) throw InputError(model_path, key, fmt::format("unknown key for system {}", entry.name));
+    merged[key] = item.second;
+  }
+  return merged;
+}
+
+}  // namespace
+
+void SystemRegistry::add(SystemEntry entry) {
+  if (find(entry.name) != nullptr) throw std::logic_error("system registered twice: " + entry.name);
+  entries_.push_back(std::move(entry));
+}
+
+const SystemEntry* SystemRegistry::find(const std::string& name_or_alias) const {
+  for (const SystemEntry& entry : entries_) {
+    if (entry.name == name_or_alias) return &entry;
+    for (const std::string& alias : entry.aliases) {
+      if (alias == name_or_alias) return &entry;
+    }
+  }
+  return nullptr;
+}
+
+const SystemEntry& SystemRegistry::require(const std::string& name_or_alias) const {
+  if (const SystemEntry* entry = find(name_or_alias)) return *entry;
+  std::string known;
+  for (const SystemEntry& entry : entries_) known += (known.empty() ? "" : ", ") + entry.name;
+  throw InputError("", "system", fmt::format("unknown system '{}' (known: {})", name_or_alias, known));
+}
+
+std::shared_ptr<const System> SystemRegistry::makeDefault(const std::string& name_or_alias) const {
+  const SystemEntry& entry = require(name_or_alias);
+  const std::lock_guard lock(defaults_mutex_);
+  std::shared_ptr<const System>& cached = defaults_[entry.name];
+  if (!cached) cached = entry.factory(YAML::Load(std::string(entry.default_model_yaml)), embeddedSource(entry));
+  return cached;
+}
+
+std::shared_ptr<const System> SystemRegistry::makeFromModelFile(const std::string& name_or_alias,
+                                                                const std::string& model_path) const {
+  const SystemEntry& entry = require(name_or_alias);
+  return entry.factory(loadModelOverDefaults(entry, model_path), model_path);
+}
+
+void registerBuiltinSystems(SystemRegistry& registry) {
+  registry.add(diffDriveEntry());
+  registry.add(unicycleEntry());
+  registry.add(carWithTrailerEntry());
+}
+
+const SystemRegistry& builtinSystems() {
+  // A registry holds a mutex and cannot be moved, so it registers in its own constructor.
+  struct BuiltinRegistry : SystemRegistry {
+    BuiltinRegistry() { registerBuiltinSystems(*this); }
+  };
+  static const BuiltinRegistry registry;
+  return registry;
+}
+
+}  // namespace bboe

@@ -1,0 +1,102 @@
+#include "systems/system_registry.h"
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "framework/core/input_error.h"
+
+namespace bboe {
+namespace {
+
+std::string writeModelFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SystemRegistryTest, FindsSystemsByNameAndDynobenchAlias) {
+  const SystemRegistry& registry = builtinSystems();
+  for (const auto& [alias, name] : {std::pair{"unicycle1_v0", "diff_drive"}, std::pair{"unicycle2_v0", "unicycle"},
+                                    std::pair{"car1_v0", "car_with_trailer"}}) {
+    ASSERT_NE(registry.find(alias), nullptr) << alias;
+    EXPECT_EQ(registry.find(alias)->name, name);
+    ASSERT_NE(registry.find(name), nullptr) << name;
+    EXPECT_EQ(registry.makeDefault(alias)->name(), name);
+  }
+  EXPECT_EQ(registry.find("quadrotor"), nullptr);
+}
+
+TEST(SystemRegistryTest, UnknownNamesAreInputErrors) {
+  try {
+    builtinSystems().makeDefault("quadrotor");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "system");
+    EXPECT_NE(std::string(e.what()).find("quadrotor"), std::string::npos);
+  }
+  EXPECT_THROW(builtinSystems().makeFromModelFile("quadrotor", "unused.yaml"), InputError);
+}
+
+TEST(SystemRegistryTest, RegisteringANameTwiceIsRefused) {
+  SystemRegistry registry;
+  registerBuiltinSystems(registry);
+  EXPECT_THROW(registerBuiltinSystems(registry), std::logic_error);
+}
+
+TEST(SystemRegistryTest, DefaultsAreBuiltOnceAndShared) {
+  EXPECT_EQ(builtinSystems().makeDefault("diff_drive"), builtinSystems().makeDefault("unicycle1_v0"));
+}
+
+TEST(SystemRegistryTest, ModelFileKeysOverrideTheDefaults) {
+  const std::string path = writeModelFile("faster_diff_drive.yaml", "max_vel: 0.8\nedge_duration_steps: [2, 9]\n");
+  const auto system = builtinSystems().makeFromModelFile("diff_drive", path);
+  EXPECT_DOUBLE_EQ(system->controlBounds().upper[0], 0.8);
+  EXPECT_DOUBLE_EQ(system->controlBounds().lower[0], -0.5);
+  EXPECT_EQ(system->minEdgeSteps(), 2);
+  EXPECT_EQ(system->maxEdgeSteps(), 9);
+}
+
+TEST(SystemRegistryTest, DynobenchModelFilesLoadUnchanged) {
+  const std::string models = std::string(BBOE_SOURCE_DIR) + "/../shared/external/dynobench/models/";
+  for (const char* alias : {"unicycle1_v0", "unicycle2_v0", "car1_v0"}) {
+    const std::string path = models + alias + ".yaml";
+    if (!std::ifstream(path)) GTEST_SKIP() << "dynobench models not found at " << models;
+    EXPECT_EQ(builtinSystems().makeFromModelFile(alias, path)->parameterHash(),
+              builtinSystems().makeDefault(alias)->parameterHash())
+        << alias;
+  }
+}
+
+TEST(SystemRegistryTest, AnyChangedParameterChangesTheHash) {
+  const std::uint64_t original = builtinSystems().makeDefault("car_with_trailer")->parameterHash();
+  for (const char* change : {"l: 0.3", "hitch_lengths: [0.6]", "diff_max_abs: 0.7", "size_trailer: [0.3, 0.3]",
+                             "max_vel: 0.6", "dt: 0.05", "edge_duration_steps: [5, 31]",
+                             "distance_weights: [1, 0.5, 0.4]"}) {
+    const std::string path = writeModelFile("changed_car.yaml", std::string(change) + "\n");
+    EXPECT_NE(builtinSystems().makeFromModelFile("car_with_trailer", path)->parameterHash(), original) << change;
+  }
+}
+
+TEST(SystemRegistryTest, UnknownModelKeysAreRefused) {
+  const std::string path = writeModelFile("typo.yaml", "max_velocity: 0.8\n");
+  try {
+    builtinSystems().makeFromModelFile("diff_drive", path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.field(), "max_velocity");
+  }
+}
+
+TEST(SystemRegistryTest, UnreadableModelFilesAreInputErrors) {
+  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", "/nonexistent/model.yaml"), InputError);
+  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", writeModelFile("list.yaml", "- 1\n- 2\n")),
+               InputError);
+  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", writeModelFile("broken.yaml", "dt: [1,\n")),
+               InputError);
+}
+
+}  // namespace
+}  // namespace bboe

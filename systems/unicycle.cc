@@ -1,0 +1,68 @@
+#include "systems/unicycle.h"
+
+#include <cmath>
+#include <memory>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+#include "systems/model_reader.h"
+#include "systems/planar_description.h"
+
+namespace bboe {
+
+namespace embedded {
+extern const std::string_view kUnicycleModelYaml;
+}
+
+Unicycle::Unicycle(SystemDescription description, BoxBody body) : System(std::move(description)), body_(body) {}
+
+void Unicycle::derivative(const State& x, const Control& u, State& x_dot) const {
+  x_dot.resize(5);
+  x_dot[0] = x[3] * std::cos(x[2]);
+  x_dot[1] = x[3] * std::sin(x[2]);
+  x_dot[2] = x[4];
+  x_dot[3] = u[0];
+  x_dot[4] = u[1];
+}
+
+void Unicycle::nonPoseCoordinates(const State& x, double* out) const {
+  out[0] = x[3];
+  out[1] = x[4];
+}
+
+void Unicycle::footprint(const State& x, Footprint& out, double inflation) const {
+  out.bodies.resize(1);
+  placeOrientedBox(out.bodies[0], x[0], x[1], x[2], body_.length, body_.width, inflation);
+}
+
+void Unicycle::hashExtraParameters(std::uint64_t& hash) const {
+  hashDouble(hash, body_.length);
+  hashDouble(hash, body_.width);
+}
+
+namespace {
+
+std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& source) {
+  const ModelReader model(node, source);
+  model.expectText("dynamics", "unicycle2");
+  model.expectText("shape", "box");
+  SystemDescription d = planarDescription("unicycle", {"x", "y", "yaw", "v", "w"}, {"a", "alpha"}, {2});
+  std::tie(d.state_bounds.lower[3], d.state_bounds.upper[3]) = model.interval("min_vel", "max_vel");
+  std::tie(d.state_bounds.lower[4], d.state_bounds.upper[4]) = model.interval("min_angular_vel", "max_angular_vel");
+  const double max_acc = model.number("max_acc_abs", NumberRange::kNonNegative);
+  const double max_angular_acc = model.number("max_angular_acc", NumberRange::kNonNegative);
+  d.control_bounds.lower << -max_acc, -max_angular_acc;
+  d.control_bounds.upper << max_acc, max_angular_acc;
+  readSharedModelValues(model, d);
+  return std::make_unique<Unicycle>(std::move(d), BoxBody::read(model, "size"));
+}
+
+}  // namespace
+
+SystemEntry unicycleEntry() {
+  return {"unicycle", {"unicycle2_v0"}, "second-order unicycle: state (x, y, yaw, v, w), control (a, alpha)",
+          embedded::kUnicycleModelYaml, makeUnicycle};
+}
+
+}  // namespace bboe

@@ -16,8 +16,9 @@ constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
 
 System::System(SystemDescription description) : d_(std::move(description)) {}
 
-State System::step(const State& x, const Control& u) const {
-  const double h = d_.dt;
+State System::step(const State& x, const Control& u) const { return stepBy(x, u, d_.dt); }
+
+State System::stepBy(const State& x, const Control& u, double h) const {
   State k1(d_.state_dim), k2(d_.state_dim), k3(d_.state_dim), k4(d_.state_dim);
   derivative(x, u, k1);
   derivative(x + 0.5 * h * k1, u, k2);

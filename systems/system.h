@@ -51,6 +51,9 @@ class System {
 
   // One classic RK4 step of length dt(); angle components are wrapped into [-pi, pi).
   State step(const State& x, const Control& u) const;
+  // The same RK4 step with length h; a negative h integrates backward in time (the
+  // Monte-Carlo reverse trees).
+  State stepBy(const State& x, const Control& u, double h) const;
 
   // Weighted Euclidean distance with angle wrap-around:
   // sqrt(sum_i (w_i * delta_i)^2), delta_i the shortest angle difference on angle components.

@@ -91,8 +91,10 @@ bool touchesOrOverlaps(const Polygon& body, const Aabb& body_box, const Obstacle
     if (!obstacle.edge_boxes[j].overlaps(body_box)) continue;
     const CgalSegment edge(obstacle.vertices[j], obstacle.vertices[(j + 1) % obstacle_n]);
     for (std::size_t i = 0; i < body_n; ++i) {
-      const CgalSegment body_edge(toCgal(body.vertices[i]), toCgal(body.vertices[(i + 1) % body_n]));
-      if (CGAL::do_intersect(body_edge, edge)) return true;
+      const CgalPoint a = toCgal(body.vertices[i]);
+      const CgalPoint b = toCgal(body.vertices[(i + 1) % body_n]);
+      // Disjoint boxes settle most pairs without the (rounding-mode switching) predicate.
+      if (segmentBox(a, b).overlaps(obstacle.edge_boxes[j]) && CGAL::do_intersect(CgalSegment(a, b), edge)) return true;
     }
   }
   // No boundary contact: each polygon is wholly inside or wholly outside the other, so one

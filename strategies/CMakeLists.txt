@@ -1,1 +1,21 @@
-add_library(bboe_strategies INTERFACE)  # placeholder until the planners land (issue 4)
+# Edge-selection strategies, extenders, the two tree directionalities and the named planners.
+add_library(bboe_strategies STATIC
+  selection/edge_selection_registry.cc
+  selection/biased_skip_n.cc
+  selection/random_edges.cc
+  selection/best_of_k.cc
+  selection/full_boe.cc
+  selection/random_single.cc
+  search/search_tree.cc
+  search/tree_search.cc
+  search/unidirectional_search.cc
+  search/bidirectional_search.cc
+  bundle_extender.cc
+  monte_carlo_extender.cc
+  register_builtins.cc
+)
+target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems)
+
+bboe_add_gtest(bboe_edge_selection_test
+  SOURCES selection/edge_selection_test.cc
+  LIBS bboe_strategies)

@@ -5,5 +5,6 @@ add_library(bboe_cli STATIC
   cli_scenario.cc
   cli_validate.cc
   cli_bundle.cc
+  cli_plan.cc
 )
 target_link_libraries(bboe_cli PUBLIC bboe_framework bboe_systems bboe_strategies bboe_experiments CLI11::CLI11 fmt::fmt TBB::tbb)

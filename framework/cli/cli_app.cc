@@ -35,6 +35,7 @@ int runCli(int argc, char** argv) {
   addScenarioCommands(app, ctx);
   addValidateCommand(app, ctx);
   addBundleCommands(app, ctx);
+  addPlanCommand(app, ctx);
 
   std::unique_ptr<tbb::global_control> thread_limit;
   app.parse_complete_callback([&] {

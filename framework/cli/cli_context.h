@@ -24,6 +24,7 @@ void addListCommand(CLI::App& app, CliContext& ctx);
 void addScenarioCommands(CLI::App& app, CliContext& ctx);
 void addValidateCommand(CLI::App& app, CliContext& ctx);
 void addBundleCommands(CLI::App& app, CliContext& ctx);
+void addPlanCommand(CLI::App& app, CliContext& ctx);
 
 // Parses argv and runs the chosen subcommand; returns the process exit code.
 int runCli(int argc, char** argv);

@@ -1,6 +1,9 @@
 #include <fmt/core.h>
 
 #include "framework/cli/cli_context.h"
+#include "framework/planning/planner_registry.h"
+#include "strategies/search/tree_search.h"
+#include "strategies/selection/edge_selection.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
@@ -12,7 +15,18 @@ void addListCommand(CLI::App& app, CliContext& ctx) {
     for (const SystemEntry& e : ctx.systems->entries()) {
       std::string aliases;
       for (const std::string& a : e.aliases) aliases += (aliases.empty() ? "" : ", ") + a;
-      fmt::print("  {:<18} {}{}\n", e.name, e.summary, aliases.empty() ? "" : " (alias: " + aliases + ")");
+      fmt::print("  {:<22} {}{}\n", e.name, e.summary, aliases.empty() ? "" : " (alias: " + aliases + ")");
+    }
+    fmt::print("\nedge-selection strategies:\n");
+    for (const EdgeSelectionEntry& e : edgeSelections()) fmt::print("  {:<22} {}\n", e.name, e.summary);
+    fmt::print("\ntree directionalities:\n");
+    for (const DirectionalityEntry& e : directionalities()) fmt::print("  {:<22} {}\n", e.name, e.summary);
+    fmt::print("\nplanners:\n");
+    for (const PlannerEntry& e : builtinPlanners().planners()) {
+      fmt::print("  {:<22} {}\n", e.name, e.summary);
+      const std::unique_ptr<Planner> planner = e.make();
+      for (const ParamSpec& p : planner->params().specs())
+        fmt::print("      {:<14} {:<5} {:<10} {:<16} {}\n", p.name, p.typeName(), p.valueText(), p.rangeText(), p.doc);
     }
     return 0;
   }));

@@ -1,0 +1,50 @@
+#pragma once
+// Planner parameters, declared once (name, field, range, documentation) in the manner of
+// OMPL's declareParam. The declaration drives `--param key=value`, manifests, `bboe list`
+// and the parameters recorded with every result.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace bboe {
+
+struct ParamSpec {
+  std::string name;
+  std::string doc;
+  std::variant<double*, int*, bool*> field;
+  double min = 0.0;  // ranges apply to the numeric kinds
+  double max = 0.0;
+
+  std::string typeName() const;
+  std::string valueText() const;
+  std::string rangeText() const;
+};
+
+class ParamSet {
+ public:
+  ParamSet() = default;
+  // The fields must outlive the set (they are the owning planner's Options members).
+  ParamSet(const ParamSet&) = delete;
+  ParamSet& operator=(const ParamSet&) = delete;
+
+  void declare(std::string name, double* field, double min, double max, std::string doc);
+  void declare(std::string name, int* field, int min, int max, std::string doc);
+  void declare(std::string name, bool* field, std::string doc);
+
+  // Parses and range-checks; throws InputError(source, name, ...) for an unknown name, a
+  // malformed value or one out of range.
+  void set(const std::string& name, const std::string& text, const std::string& source = "--param");
+  void set(const std::string& name, const nlohmann::json& value, const std::string& source);
+  bool has(const std::string& name) const { return find(name) != nullptr; }
+
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+  nlohmann::json values() const;
+
+ private:
+  const ParamSpec* find(const std::string& name) const;
+  std::vector<ParamSpec> specs_;
+};
+
+}  // namespace bboe

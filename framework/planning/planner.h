@@ -1,0 +1,55 @@
+#pragma once
+// The planner facade: a named planner with declared parameters solves a problem until a
+// termination condition. The result is a solution in the "bboe-solution/1" form plus statistics.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/geometry/polygon.h"
+#include "framework/planning/param_set.h"
+#include "framework/planning/planner_statistics.h"
+#include "framework/planning/termination.h"
+#include "framework/scenario/scenario.h"
+#include "framework/solution/solution.h"
+
+namespace bboe {
+
+class EdgeBundle;
+
+struct PlanningProblem {
+  const Scenario* scenario = nullptr;
+  // The bundle for bundle-based planners; nullptr means the system's embedded default bundle.
+  const EdgeBundle* bundle = nullptr;
+  std::string bundle_label = "default";  // recorded with the results
+  std::uint64_t seed = 1;
+};
+
+// A tree's (x, y) skeleton, for pictures.
+struct TreeSketch {
+  std::vector<Point2> nodes;
+  std::vector<int> parents;  // -1 for the root
+};
+
+struct PlanResult {
+  Solution solution;  // solved == false when the budget ran out
+  PlannerStatistics statistics;
+  TreeSketch forward_tree;
+  TreeSketch reverse_tree;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  ParamSet& params() { return params_; }
+  const ParamSet& params() const { return params_; }
+
+  virtual PlanResult solve(const PlanningProblem& problem, const Termination& termination) = 0;
+
+ protected:
+  ParamSet params_;
+};
+
+}  // namespace bboe

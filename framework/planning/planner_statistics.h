@@ -1,0 +1,50 @@
+#pragma once
+// What every planner reports for every run, including where the time went.
+
+#include <chrono>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace bboe {
+
+struct PhaseTimes {
+  double nearest_neighbour_s = 0.0;
+  double selection_s = 0.0;    // choosing and ranking candidate edges or controls
+  double propagation_s = 0.0;  // integrating / placing motions, collision checks excluded
+  double collision_s = 0.0;
+};
+
+struct CostSample {
+  double time_s = 0.0;
+  double cost = 0.0;
+};
+
+struct PlannerStatistics {
+  double time_to_first_solution_s = -1.0;  // -1 when unsolved
+  double first_solution_cost = -1.0;
+  std::uint64_t iterations = 0;
+  std::uint64_t propagation_attempts = 0;
+  std::uint64_t collision_checks = 0;
+  std::uint64_t forward_tree_size = 0;
+  std::uint64_t reverse_tree_size = 0;
+  PhaseTimes phases;
+  std::vector<CostSample> cost_over_time;  // for planners that improve their solution
+
+  nlohmann::json toJson() const;
+};
+
+// Adds the scope's duration to one phase counter.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& accumulator) : accumulator_(accumulator), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() { accumulator_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& accumulator_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace bboe

@@ -1,0 +1,29 @@
+#pragma once
+// When a planner must stop: a wall-clock budget and an iteration budget, whichever comes first.
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+
+namespace bboe {
+
+class Termination {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  Termination(double time_limit_s, std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max())
+      : start_(Clock::now()),
+        deadline_(start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s))),
+        max_iterations_(max_iterations) {}
+
+  bool shouldStop(std::uint64_t iteration) const { return iteration >= max_iterations_ || Clock::now() >= deadline_; }
+  double elapsedSeconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  Clock::time_point start() const { return start_; }
+
+ private:
+  Clock::time_point start_;
+  Clock::time_point deadline_;
+  std::uint64_t max_iterations_;
+};
+
+}  // namespace bboe

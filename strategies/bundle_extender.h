@@ -1,0 +1,33 @@
+#pragma once
+// Expansion with a bundle of edges (paper Alg. 2 and 3): the near edges of the node, ranked by
+// how close they end to the target, handed to the edge-selection strategy of the role.
+
+#include <memory>
+#include <string>
+
+#include "framework/core/random.h"
+#include "strategies/extender.h"
+
+namespace bboe {
+
+// The edge-selection strategy (by registry name) used for each role.
+struct BundleRoles {
+  std::string explore;              // Alg. 1 lines 9 and 27 (k_bias forced to 1)
+  std::string exploit;              // line 23, with probability k_bias
+  std::string exploit_alternative;  // line 23, with probability 1 - k_bias
+  std::string random;               // lines 29-31 (Alg. 3)
+};
+
+struct BundleExtenderOptions {
+  double k_bias = 0.85;
+  int skip_n = 500;
+  int best_of_k = 100;
+  double theta = 0.1;  // beta_near radius over the non-pose coordinates
+};
+
+// Alg. 2 lines 5-7: one draw; true (beta_biased) with probability k_bias.
+inline bool drawBiased(double k_bias, Rng& rng) { return rng.uniform01() < k_bias; }
+
+std::unique_ptr<ExtenderFactory> makeBundleExtenderFactory(BundleRoles roles);
+
+}  // namespace bboe

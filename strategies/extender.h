@@ -1,0 +1,39 @@
+#pragma once
+// How a tree grows toward a target: from a bundle of edges (BBoE, BoE) or by Monte-Carlo
+// propagation of random controls (GBRRT, RRT). The search algorithms only see this.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "framework/core/random.h"
+#include "framework/planning/param_set.h"
+#include "framework/planning/planner.h"
+#include "strategies/expansion.h"
+
+namespace bboe {
+
+// Why the search asks for an expansion; extenders map roles to their strategies.
+enum class ExtendRole {
+  kExplore,  // toward a random sample (Alg. 1 lines 9 and 27)
+  kExploit,  // toward the best reverse-tree node, or the goal (line 23)
+  kRandom,   // a random expansion, the target only a hint (lines 29-31)
+};
+
+class Extender {
+ public:
+  virtual ~Extender() = default;
+  // nullopt when every motion tried was invalid (the paper's NULL).
+  virtual std::optional<Expansion> extend(const State& node, const State& target, TreeDirection direction,
+                                          ExtendRole role, Rng& rng, PlannerStatistics& stats) = 0;
+};
+
+// Owns the extender's declared options; makes one extender per solve.
+class ExtenderFactory {
+ public:
+  virtual ~ExtenderFactory() = default;
+  virtual void declareParams(ParamSet& params) = 0;
+  virtual std::unique_ptr<Extender> make(const PlanningProblem& problem) const = 0;
+};
+
+}  // namespace bboe

@@ -1,0 +1,38 @@
+// Every built-in planner: a tree directionality plus the extender (and its strategies) it uses.
+// A new planner is one line here.
+#include "framework/planning/planner_registry.h"
+#include "strategies/bundle_extender.h"
+#include "strategies/monte_carlo_extender.h"
+#include "strategies/search/tree_search.h"
+
+namespace bboe {
+namespace {
+
+PlannerEntry bundlePlanner(std::string name, std::string directionality, BundleRoles roles, std::string summary) {
+  return {name, std::move(summary), [name, directionality, roles] {
+            return bboe::directionality(directionality).make(name, makeBundleExtenderFactory(roles));
+          }};
+}
+
+PlannerEntry monteCarloPlanner(std::string name, std::string directionality, std::string summary) {
+  return {name, std::move(summary), [name, directionality] {
+            return bboe::directionality(directionality).make(name, makeMonteCarloExtenderFactory());
+          }};
+}
+
+}  // namespace
+
+void registerBuiltinPlanners(PlannerRegistry& r) {
+  const BundleRoles bboe_roles{.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "random_single"};
+  const BundleRoles no_strategy{.explore = "best_of_k", .exploit = "best_of_k", .exploit_alternative = "best_of_k", .random = "random_single"};
+  const BundleRoles boe{.explore = "full_boe", .exploit = "full_boe", .exploit_alternative = "full_boe", .random = "full_boe"};
+  r.add(bundlePlanner("bboe", "bidirectional", bboe_roles, "BBoE (paper Alg. 1-3): bidirectional, beta_biased, and beta_random with probability 1 - k_bias when exploiting"));
+  r.add(bundlePlanner("bboe_uni", "unidirectional", bboe_roles, "ablation: BBoE's strategy on one goal-biased forward tree"));
+  r.add(bundlePlanner("boe", "unidirectional", boe, "BoE: one goal-biased forward tree, every near edge propagated"));
+  r.add(bundlePlanner("bboe_no_strategy", "bidirectional", no_strategy, "ablation: bidirectional, best of K = 100 random near edges"));
+  r.add(bundlePlanner("bboe_uni_no_strategy", "unidirectional", no_strategy, "ablation: unidirectional, best of K = 100 random near edges"));
+  r.add(monteCarloPlanner("gbrrt", "bidirectional", "GBRRT (Nayak & Otte 2022): Alg. 1 with Monte-Carlo propagation in both trees"));
+  r.add(monteCarloPlanner("rrt", "unidirectional", "goal-biased Monte-Carlo RRT"));
+}
+
+}  // namespace bboe

@@ -1,0 +1,158 @@
+// GBRRT's bidirectional search with the BBoE changes (paper Alg. 1), followed line by line.
+// The choices where the paper is silent or inconsistent are in docs/design-notes.md.
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "strategies/search/state_sampler.h"
+#include "strategies/search/tree_search.h"
+
+namespace bboe {
+namespace {
+
+struct BidirectionalOptions {
+  double p_exploit = 0.5;   // P(k): probability of an exploitation step (constant schedule)
+  double gamma = 10.0;      // gamma of the shrinking radius r_k
+  double delta_hr = 1.0;    // the largest r_k: how far reverse nodes focus the forward tree
+};
+
+class BidirectionalSearch final : public TreeSearch {
+ public:
+  BidirectionalSearch(std::string name, std::unique_ptr<ExtenderFactory> extender)
+      : TreeSearch(std::move(name), std::move(extender)) {
+    params_.declare("p_exploit", &o_.p_exploit, 0.0, 1.0, "P(k): probability that an iteration exploits the reverse tree");
+    params_.declare("gamma", &o_.gamma, 0.0, 1e6, "gamma of r_k = min(gamma (log|V_rev|/|V_rev|)^(1/(d+1)), delta_hr)");
+    params_.declare("delta_hr", &o_.delta_hr, 0.0, 1e6, "delta_hr: the largest heuristic radius r_k");
+  }
+
+ private:
+  struct QueueItem {
+    double key;
+    int node;
+    bool operator>(const QueueItem& o) const { return key > o.key || (key == o.key && node > o.node); }
+  };
+
+  void search(Run& run) override {
+    const System& system = run.system;
+    const Aabb& bounds = run.scenario.world.bounds();
+    SearchTree forward(system, run.scenario.start);
+    SearchTree reverse(system, run.scenario.goal.goal);
+    std::priority_queue<QueueItem, std::vector<QueueItem>, std::greater<>> queue;
+    // The key each forward node is queued with (infinity: not queued); a better key re-queues
+    // the node and leaves the old entry stale (lazy decrease-key).
+    constexpr double kNotQueued = std::numeric_limits<double>::infinity();
+    std::vector<double> queued_key(1, kNotQueued);
+    std::vector<int> near;
+    const double d = system.stateDim();
+
+    // Lines 14 and 38 share one key: the best g(x) + d(x, y) + h(y) over reverse nodes y near x.
+    const auto bestThroughReverse = [&](int f, double r, int* best_node) {
+      {
+        PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+        reverse.withinRadius(forward.node(f).state, r, near);
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for (int y : near) {
+        const double key = forward.node(f).cost + system.distance(forward.node(f).state, reverse.node(y).state) + reverse.node(y).cost;
+        if (key < best) {
+          best = key;
+          if (best_node) *best_node = y;
+        }
+      }
+      return best;
+    };
+    const auto enqueue = [&](int f, double r) {
+      const double key = bestThroughReverse(f, r, nullptr);
+      if (key < queued_key[f]) {
+        queue.push({key, f});
+        queued_key[f] = key;
+      }
+    };
+    const auto nearestIn = [&](const SearchTree& tree, const State& x) {
+      PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+      return tree.nearest(x);
+    };
+
+    for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
+      run.stats.iterations = k;
+      const double v_rev = reverse.size();
+      const double r_k = std::min(run.system.stateDim() > 0 ? o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)) : 0.0, o_.delta_hr);
+
+      // Reverse search (lines 7-14).
+      {
+        const State x_rand = sampleState(system, bounds, run.rng);
+        const int x_near = nearestIn(reverse, x_rand);
+        if (auto e = run.extender.extend(reverse.node(x_near).state, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
+          const int x_rev = reverse.add(x_near, *e);
+          // updatePriorityQueue: forward nodes now within r_k of the new reverse node.
+          {
+            PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+            forward.withinRadius(reverse.node(x_rev).state, r_k, near);
+          }
+          const std::vector<int> forward_near = near;
+          for (int f : forward_near) enqueue(f, r_k);
+        }
+      }
+
+      // Forward search (lines 15-39).
+      const double q = o_.p_exploit;
+      const double c_rand = run.rng.uniform01();
+      std::optional<Expansion> e_for;
+      int parent = -1;
+      if (c_rand < q) {
+        int x_pop = -1;
+        while (x_pop < 0 && !queue.empty()) {
+          const QueueItem top = queue.top();
+          queue.pop();
+          if (top.key != queued_key[top.node]) continue;  // stale
+          x_pop = top.node;
+          queued_key[x_pop] = kNotQueued;
+        }
+        if (x_pop >= 0) {
+          int x_best = -1;
+          bestThroughReverse(x_pop, r_k, &x_best);
+          if (x_best >= 0) {
+            e_for = run.extender.extend(forward.node(x_pop).state, reverse.node(x_best).state, TreeDirection::kForward, ExtendRole::kExploit, run.rng, run.stats);
+            parent = x_pop;
+          }
+        }
+        if (!e_for) {
+          const State x_rand = sampleState(system, bounds, run.rng);
+          parent = nearestIn(forward, x_rand);
+          e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kExplore, run.rng, run.stats);
+        }
+      }
+      if (c_rand >= q || !e_for) {
+        const State x_rand = sampleState(system, bounds, run.rng);
+        parent = nearestIn(forward, x_rand);
+        e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kRandom, run.rng, run.stats);
+      }
+      if (e_for) {
+        const int x_for = forward.add(parent, *e_for);
+        queued_key.push_back(kNotQueued);
+        if (run.scenario.goal.contains(forward.node(x_for).state)) {
+          finish(run, forward, x_for);
+          break;
+        }
+        enqueue(x_for, r_k);
+      }
+    }
+    run.stats.forward_tree_size = forward.size();
+    run.stats.reverse_tree_size = reverse.size();
+    run.result.forward_tree = forward.sketch();
+    run.result.reverse_tree = reverse.sketch();
+  }
+
+  BidirectionalOptions o_;
+};
+
+}  // namespace
+
+DirectionalityEntry bidirectionalEntry() {
+  return {"bidirectional", "GBRRT-style forward and reverse trees with exploration and exploitation phases (Alg. 1)",
+          [](std::string name, std::unique_ptr<ExtenderFactory> extender) -> std::unique_ptr<Planner> {
+            return std::make_unique<BidirectionalSearch>(std::move(name), std::move(extender));
+          }};
+}
+
+}  // namespace bboe

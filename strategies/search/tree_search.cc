@@ -1,0 +1,53 @@
+#include "strategies/search/tree_search.h"
+
+#include "framework/core/input_error.h"
+
+namespace bboe {
+
+TreeSearch::TreeSearch(std::string name, std::unique_ptr<ExtenderFactory> extender)
+    : name_(std::move(name)), extender_(std::move(extender)) {
+  extender_->declareParams(params_);
+}
+
+PlanResult TreeSearch::solve(const PlanningProblem& problem, const Termination& termination) {
+  const Scenario& scenario = *problem.scenario;
+  PlanResult result;
+  Solution& s = result.solution;
+  s.scenario = scenario.name;
+  s.system = scenario.system->name();
+  s.planner_name = name_;
+  s.planner_params = params_.values();
+  s.planner_params["bundle"] = problem.bundle_label;
+  s.seed = problem.seed;
+  s.dt = scenario.system->dt();
+  s.start = scenario.start;
+
+  std::unique_ptr<Extender> extender = extender_->make(problem);
+  Run run{scenario, *scenario.system, *extender, Rng(problem.seed), termination, result.statistics, result};
+  search(run);
+  s.time_s = termination.elapsedSeconds();
+  s.statistics = result.statistics.toJson();
+  return result;
+}
+
+void TreeSearch::finish(Run& run, const SearchTree& forward, int goal_node) const {
+  Solution& s = run.result.solution;
+  s.solved = true;
+  s.segments = forward.pathTo(goal_node, run.system.dt());
+  s.cost = forward.node(goal_node).cost;
+  run.stats.time_to_first_solution_s = run.termination.elapsedSeconds();
+  run.stats.first_solution_cost = s.cost;
+}
+
+const std::vector<DirectionalityEntry>& directionalities() {
+  static const std::vector<DirectionalityEntry> entries = {unidirectionalEntry(), bidirectionalEntry()};
+  return entries;
+}
+
+const DirectionalityEntry& directionality(const std::string& name) {
+  for (const DirectionalityEntry& e : directionalities())
+    if (e.name == name) return e;
+  throw InputError("directionality", name, "unknown tree directionality");
+}
+
+}  // namespace bboe

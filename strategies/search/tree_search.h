@@ -1,0 +1,53 @@
+#pragma once
+// What the unidirectional and bidirectional searches share: the extender, the random
+// source, and turning a tree node into a result. Directionality plugs in by name.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/planning/planner.h"
+#include "strategies/extender.h"
+#include "strategies/search/search_tree.h"
+
+namespace bboe {
+
+class TreeSearch : public Planner {
+ public:
+  TreeSearch(std::string name, std::unique_ptr<ExtenderFactory> extender);
+  std::string name() const override { return name_; }
+  PlanResult solve(const PlanningProblem& problem, const Termination& termination) final;
+
+ protected:
+  struct Run {
+    const Scenario& scenario;
+    const System& system;
+    Extender& extender;
+    Rng rng;
+    const Termination& termination;
+    PlannerStatistics& stats;
+    PlanResult& result;
+  };
+  // Grows the trees until solved or terminated; records the solution with finish().
+  virtual void search(Run& run) = 0;
+  // Fills the result's solution from the forward tree's node `goal_node`.
+  void finish(Run& run, const SearchTree& forward, int goal_node) const;
+
+ private:
+  std::string name_;
+  std::unique_ptr<ExtenderFactory> extender_;
+};
+
+struct DirectionalityEntry {
+  std::string name;
+  std::string summary;
+  std::function<std::unique_ptr<Planner>(std::string planner_name, std::unique_ptr<ExtenderFactory>)> make;
+};
+
+DirectionalityEntry unidirectionalEntry();
+DirectionalityEntry bidirectionalEntry();
+const std::vector<DirectionalityEntry>& directionalities();
+const DirectionalityEntry& directionality(const std::string& name);
+
+}  // namespace bboe

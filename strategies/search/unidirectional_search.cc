@@ -1,0 +1,53 @@
+// A goal-biased forward tree: with probability goal_bias it extends the nearest node toward
+// the goal (an exploitation expansion), otherwise toward a uniform random state.
+#include "strategies/search/state_sampler.h"
+#include "strategies/search/tree_search.h"
+
+namespace bboe {
+namespace {
+
+class UnidirectionalSearch final : public TreeSearch {
+ public:
+  UnidirectionalSearch(std::string name, std::unique_ptr<ExtenderFactory> extender)
+      : TreeSearch(std::move(name), std::move(extender)) {
+    params_.declare("goal_bias", &goal_bias_, 0.0, 1.0, "probability of extending toward the goal (OMPL's default 0.05)");
+  }
+
+ private:
+  void search(Run& run) override {
+    SearchTree forward(run.system, run.scenario.start);
+    for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
+      run.stats.iterations = k;
+      const bool toward_goal = run.rng.uniform01() < goal_bias_;
+      const State target = toward_goal ? run.scenario.goal.goal : sampleState(run.system, run.scenario.world.bounds(), run.rng);
+      int parent;
+      {
+        PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+        parent = forward.nearest(target);
+      }
+      const auto e = run.extender.extend(forward.node(parent).state, target, TreeDirection::kForward,
+                                         toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore, run.rng, run.stats);
+      if (!e) continue;
+      const int added = forward.add(parent, *e);
+      if (run.scenario.goal.contains(forward.node(added).state)) {
+        finish(run, forward, added);
+        break;
+      }
+    }
+    run.stats.forward_tree_size = forward.size();
+    run.result.forward_tree = forward.sketch();
+  }
+
+  double goal_bias_ = 0.05;
+};
+
+}  // namespace
+
+DirectionalityEntry unidirectionalEntry() {
+  return {"unidirectional", "one goal-biased forward tree",
+          [](std::string name, std::unique_ptr<ExtenderFactory> extender) -> std::unique_ptr<Planner> {
+            return std::make_unique<UnidirectionalSearch>(std::move(name), std::move(extender));
+          }};
+}
+
+}  // namespace bboe

@@ -1,0 +1,54 @@
+#pragma once
+// Edge-selection strategies (paper Sec. III-B): which near edges to try, in which order.
+// A new strategy is one file in strategies/selection/ and one line in edge_selection_registry.cc.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/core/random.h"
+#include "strategies/selection/edge_candidates.h"
+
+namespace bboe {
+
+struct SelectionOptions {
+  int skip_n = 500;       // N of beta_biased
+  int best_of_k = 100;    // K of best_of_k
+};
+
+class EdgeSelection {
+ public:
+  virtual ~EdgeSelection() = default;
+  virtual std::optional<Expansion> select(EdgeCandidates& candidates, Rng& rng) const = 0;
+};
+
+struct EdgeSelectionEntry {
+  std::string name;
+  std::string summary;
+  std::function<std::unique_ptr<EdgeSelection>(const SelectionOptions&)> make;
+};
+
+// Each strategy file defines one of these.
+EdgeSelectionEntry biasedSkipNEntry();
+EdgeSelectionEntry randomEdgesEntry();
+EdgeSelectionEntry bestOfKEntry();
+EdgeSelectionEntry fullBoeEntry();
+EdgeSelectionEntry randomSingleEntry();
+
+const std::vector<EdgeSelectionEntry>& edgeSelections();
+// Throws InputError("strategy", name, ...) when unknown.
+std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options);
+
+// M = |beta_near| / N, at least 1: the size of beta_random and (with the best edge) of beta_biased.
+inline int skipMultiple(int near_count, int skip_n) { return near_count / skip_n > 0 ? near_count / skip_n : 1; }
+
+// Tries the near edges at the given positions (EdgeCandidates::at) and keeps the valid
+// expansion that ends closest to the target.
+std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vector<int>& positions);
+
+// `count` distinct positions of [0, n) in random order (partial Fisher-Yates).
+void sampleDistinct(int n, int count, Rng& rng, std::vector<int>& out);
+
+}  // namespace bboe

@@ -19,3 +19,7 @@ target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_worl
 bboe_add_gtest(bboe_edge_selection_test
   SOURCES selection/edge_selection_test.cc
   LIBS bboe_strategies)
+
+bboe_add_gtest(bboe_planners_test
+  SOURCES planners_test.cc
+  LIBS bboe_strategies bboe_validation)

@@ -8,7 +8,9 @@ function(bboe_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE BBOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BBOE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Tests share one bundle cache inside the build tree, never the user's.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endfunction()
 
 # bboe_add_benchmark(NAME SOURCES... LIBS ...)

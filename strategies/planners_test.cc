@@ -1,0 +1,88 @@
+// The named planners on the shipped `easy` scenario: success (never time) and validation.
+#include <gtest/gtest.h>
+
+#include "framework/core/random.h"
+#include "framework/planning/planner_registry.h"
+#include "framework/scenario/scenario.h"
+#include "framework/validation/validator.h"
+#include "strategies/bundle_extender.h"
+#include "systems/system_registry.h"
+
+namespace bboe {
+namespace {
+
+const Scenario& easy() {
+  static const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/easy.yaml", builtinSystems());
+  return scenario;
+}
+
+PlanResult plan(const std::string& name, std::uint64_t seed, const Termination& termination) {
+  std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+  PlanningProblem problem;
+  problem.scenario = &easy();
+  problem.seed = seed;
+  return planner->solve(problem, termination);
+}
+
+class SolvesEasy : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
+  const auto& [name, seeds] = GetParam();
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const PlanResult result = plan(name, seed, Termination(10.0));
+    ASSERT_TRUE(result.solution.solved) << name << " seed " << seed;
+    const ValidationReport report = validateSolution(easy(), result.solution);
+    EXPECT_TRUE(report.valid) << name << " seed " << seed << ": " << report.verdict;
+    EXPECT_NEAR(report.recomputed_cost, result.solution.cost, 1e-6 * std::max(1.0, result.solution.cost));
+  }
+}
+
+// The issue asks bboe and bboe_uni for seeds 1..20, the Monte-Carlo baselines for 1..10.
+INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
+                         ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20),
+                                           std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10)),
+                         [](const auto& info) { return std::get<0>(info.param); });
+
+TEST(Planners, SameSeedSameAnswer) {
+  for (const std::string name : {"bboe", "gbrrt"}) {
+    const PlanResult a = plan(name, 7, Termination(60.0, 400));
+    const PlanResult b = plan(name, 7, Termination(60.0, 400));
+    EXPECT_EQ(a.statistics.iterations, b.statistics.iterations) << name;
+    EXPECT_EQ(a.statistics.propagation_attempts, b.statistics.propagation_attempts) << name;
+    EXPECT_EQ(a.statistics.forward_tree_size, b.statistics.forward_tree_size) << name;
+    EXPECT_EQ(a.solution.solved, b.solution.solved) << name;
+    ASSERT_EQ(a.solution.segments.size(), b.solution.segments.size()) << name;
+    for (std::size_t i = 0; i < a.solution.segments.size(); ++i) EXPECT_EQ(a.solution.segments[i].end, b.solution.segments[i].end);
+  }
+}
+
+TEST(Planners, ResultsRecordEveryDeclaredParameter) {
+  const PlanResult r = plan("bboe", 1, Termination(10.0));
+  for (const char* key : {"k_bias", "N", "theta", "gamma", "delta_hr", "p_exploit", "bundle"})
+    EXPECT_TRUE(r.solution.planner_params.contains(key)) << key;
+  EXPECT_EQ(r.solution.planner_params["k_bias"], 0.85);
+  EXPECT_EQ(r.solution.planner_params["N"], 500);
+}
+
+TEST(Planners, UnsolvableBudgetReportsUnsolved) {
+  const PlanResult r = plan("bboe", 1, Termination(10.0, 1));
+  EXPECT_FALSE(r.solution.solved);
+  EXPECT_EQ(r.statistics.iterations, 1u);
+}
+
+TEST(KBias, OneNeverPicksRandomZeroAlways) {
+  Rng rng(3);
+  int biased_at_one = 0, biased_at_zero = 0, biased_at_085 = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    biased_at_one += drawBiased(1.0, rng);
+    biased_at_zero += drawBiased(0.0, rng);
+    biased_at_085 += drawBiased(0.85, rng);
+  }
+  EXPECT_EQ(biased_at_one, n);
+  EXPECT_EQ(biased_at_zero, 0);
+  EXPECT_NEAR(biased_at_085 / double(n), 0.85, 0.01);
+}
+
+}  // namespace
+}  // namespace bboe

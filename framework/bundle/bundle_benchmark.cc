@@ -1,0 +1,123 @@
+// Bundle microbenchmarks. Goals (measured, never asserted): 10 000 edges generated < 1 s,
+// a 1 000 000-edge file loaded < 1 s, distances over 10 000 edges < 20 us.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+
+#include "framework/bundle/bundle_file.h"
+#include "framework/bundle/bundle_generator.h"
+#include "framework/bundle/bundle_query.h"
+#include "framework/bundle/bundle_test_support.h"
+#include "framework/bundle/edge_propagator.h"
+#include "framework/bundle/random_stream.h"
+
+namespace bboe {
+namespace {
+
+const std::string& systemName(const benchmark::State& state) {
+  return testing::builtinSystemNames()[static_cast<std::size_t>(state.range(0))];
+}
+
+// One 10 000-edge bundle per system, generated once for all benchmarks.
+const EdgeBundle& bundleOf(const std::string& name) {
+  static std::map<std::string, EdgeBundle> bundles;
+  auto it = bundles.find(name);
+  if (it == bundles.end()) {
+    it = bundles.emplace(name, generateBundle(*testing::builtinSystem(name), {10000, 1})).first;
+  }
+  return it->second;
+}
+
+// A tree state at a random pose with the non-pose part of a random edge's start.
+State randomState(const System& system, SplitMix64& rng) {
+  const EdgeBundle& bundle = bundleOf(system.name());
+  const Pose2 pose{rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)};
+  return system.transform(bundle.startState(rng.next() % bundle.size()), pose);
+}
+
+void BM_Generate10k(benchmark::State& state) {
+  const auto system = testing::builtinSystem(systemName(state));
+  for (auto _ : state) benchmark::DoNotOptimize(generateBundleColumns(*system, {10000, 1}));
+  state.SetItemsProcessed(state.iterations() * 10000);
+  state.SetLabel(systemName(state));
+}
+BENCHMARK(BM_Generate10k)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_LoadDiffDrive(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const auto edges = static_cast<std::size_t>(state.range(0));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("bboe_benchmark_" + std::to_string(edges) + ".bboe")).string();
+  saveBundle(generateBundle(*system, {edges, 1}), path);
+  for (auto _ : state) benchmark::DoNotOptimize(loadBundle(path, *system));
+  state.counters["file_MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_LoadDiffDrive)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+void BM_NearQuery(benchmark::State& state) {
+  const auto system = testing::builtinSystem(systemName(state));
+  const BundleQuery query(bundleOf(system->name()), *system);
+  BundleQueryWorkspace ws;
+  SplitMix64 rng(2);
+  std::size_t found = 0;
+  for (auto _ : state) {
+    query.nearEdges(randomState(*system, rng), 0.1, EdgeDirection::kForward, ws);
+    found += ws.near.size();
+  }
+  state.counters["near_edges"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  state.SetLabel(systemName(state));
+}
+BENCHMARK(BM_NearQuery)->DenseRange(0, 2);
+
+// rankNearEdges (near query + distances) then the best edge (lazy) or a full sort.
+template <bool kFullSort>
+void BM_RankNear(benchmark::State& state) {
+  const auto system = testing::builtinSystem(systemName(state));
+  const BundleQuery query(bundleOf(system->name()), *system);
+  BundleQueryWorkspace ws;
+  SplitMix64 rng(3);
+  const State x = randomState(*system, rng);
+  const State target = randomState(*system, rng);
+  for (auto _ : state) {
+    RankedEdges& ranked = query.rankNearEdges(x, target, 0.1, EdgeDirection::kForward, ws);
+    if (kFullSort) ranked.sortAll();
+    benchmark::DoNotOptimize(ranked.rank(0));
+  }
+  state.counters["near_edges"] = static_cast<double>(ws.ranked.size());
+  state.SetLabel(systemName(state));
+}
+BENCHMARK(BM_RankNear<false>)->Name("BM_RankNearBestLazy")->DenseRange(0, 2);
+BENCHMARK(BM_RankNear<true>)->Name("BM_RankNearFullSort")->DenseRange(0, 2);
+
+void BM_DistancesOnly(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const BundleQuery query(bundleOf("diff_drive"), *system);
+  BundleQueryWorkspace ws;
+  const State x = State::Zero(3);
+  State target(3);
+  target << 1.0, 0.5, 0.3;
+  for (auto _ : state) benchmark::DoNotOptimize(query.rankNearEdges(x, target, 0.0, EdgeDirection::kForward, ws));
+  state.SetItemsProcessed(state.iterations() * 10000);
+}
+BENCHMARK(BM_DistancesOnly);
+
+// One edge applied in a cluttered world: placed float check (diff_drive) or re-integration.
+void BM_ExtendInClutter(benchmark::State& state) {
+  const auto system = testing::builtinSystem(systemName(state));
+  const EdgeBundle& bundle = bundleOf(system->name());
+  const World world = testing::clutteredWorld(150, 99);
+  const EdgePropagator propagator(*system, bundle, world);
+  ValidityWorkspace ws;
+  SplitMix64 rng(4);
+  for (auto _ : state) {
+    const std::size_t edge = rng.next() % bundle.size();
+    benchmark::DoNotOptimize(propagator.extend(edge, randomState(*system, rng), ws));
+  }
+  state.SetLabel(systemName(state));
+}
+BENCHMARK(BM_ExtendInClutter)->DenseRange(0, 2);
+
+}  // namespace
+}  // namespace bboe

@@ -1,0 +1,128 @@
+#include "framework/bundle/bundle_generator.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "framework/bundle/random_stream.h"
+#include "framework/core/input_error.h"
+
+namespace bboe {
+namespace {
+
+// Fixed work units, independent of the thread count; each fills its own buffers.
+constexpr std::size_t kChunkEdges = 512;
+// A model whose edges leave the bounds this often is unusable, not unlucky.
+constexpr int kMaxAttemptsPerEdge = 10000;
+
+struct GeneratedChunk {
+  std::vector<State> starts;
+  std::vector<State> ends;
+  std::vector<Control> controls;
+  std::vector<std::uint32_t> steps;
+  std::vector<float> trajectory;
+};
+
+void requireFiniteSamplingBounds(const System& system) {
+  const StateBounds& sb = system.stateBounds();
+  for (int c = kPoseDim; c < system.stateDim(); ++c) {
+    if (!std::isfinite(sb.lower[c]) || !std::isfinite(sb.upper[c]) || sb.lower[c] > sb.upper[c]) {
+      throw InputError(system.name(), "state_bounds." + std::to_string(c), "needs finite bounds to sample edges");
+    }
+  }
+  const ControlBounds& cb = system.controlBounds();
+  for (int c = 0; c < system.controlDim(); ++c) {
+    if (!std::isfinite(cb.lower[c]) || !std::isfinite(cb.upper[c]) || cb.lower[c] > cb.upper[c]) {
+      throw InputError(system.name(), "control_bounds." + std::to_string(c), "needs finite bounds to sample edges");
+    }
+  }
+  if (system.minEdgeSteps() < 1 || system.maxEdgeSteps() < system.minEdgeSteps()) {
+    throw InputError(system.name(), "edge_steps", "needs 1 <= min_edge_steps <= max_edge_steps");
+  }
+}
+
+// Samples edge `index` from its own stream until its motion stays within bounds, appending it.
+void generateEdge(const System& system, std::uint64_t seed, std::size_t index, GeneratedChunk& out) {
+  SplitMix64 rng = SplitMix64::forElement(seed, index);
+  const StateBounds& sb = system.stateBounds();
+  const ControlBounds& cb = system.controlBounds();
+  const std::size_t trajectory_mark = out.trajectory.size();
+  for (int attempt = 0; attempt < kMaxAttemptsPerEdge; ++attempt) {
+    out.trajectory.resize(trajectory_mark);
+    State x = State::Zero(system.stateDim());
+    for (int c = kPoseDim; c < system.stateDim(); ++c) x[c] = rng.uniform(sb.lower[c], sb.upper[c]);
+    Control u(system.controlDim());
+    for (int c = 0; c < system.controlDim(); ++c) u[c] = rng.uniform(cb.lower[c], cb.upper[c]);
+    const int steps = rng.uniformInt(system.minEdgeSteps(), system.maxEdgeSteps());
+    if (!system.stateInBounds(x)) continue;
+
+    const State start = x;
+    bool in_bounds = true;
+    for (int k = 0; k < steps && in_bounds; ++k) {
+      x = system.step(x, u);
+      in_bounds = system.stateInBounds(x);
+      for (int c = 0; c < system.stateDim(); ++c) out.trajectory.push_back(static_cast<float>(x[c]));
+    }
+    if (!in_bounds) continue;
+    out.starts.push_back(start);
+    out.ends.push_back(x);
+    out.controls.push_back(u);
+    out.steps.push_back(static_cast<std::uint32_t>(steps));
+    return;
+  }
+  throw InputError(system.name(), "state_bounds",
+                   "edge " + std::to_string(index) + ": no sampled motion stayed within the state bounds");
+}
+
+}  // namespace
+
+BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options) {
+  requireFiniteSamplingBounds(system);
+  const std::size_t n = options.edges;
+  const std::size_t chunk_count = (n + kChunkEdges - 1) / kChunkEdges;
+  std::vector<GeneratedChunk> chunks(chunk_count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_count), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t chunk = r.begin(); chunk != r.end(); ++chunk) {
+      const std::size_t first = chunk * kChunkEdges;
+      const std::size_t last = std::min(n, first + kChunkEdges);
+      for (std::size_t i = first; i < last; ++i) generateEdge(system, options.seed, i, chunks[chunk]);
+    }
+  });
+
+  const auto sd = static_cast<std::size_t>(system.stateDim());
+  const auto cd = static_cast<std::size_t>(system.controlDim());
+  std::vector<std::size_t> float_offset(chunk_count + 1, 0);
+  for (std::size_t chunk = 0; chunk < chunk_count; ++chunk) {
+    float_offset[chunk + 1] = float_offset[chunk] + chunks[chunk].trajectory.size();
+  }
+  BundleColumns columns;
+  columns.edge_count = n;
+  columns.start_free.resize((sd - kPoseDim) * n);
+  columns.end.resize(sd * n);
+  columns.control.resize(cd * n);
+  columns.steps.resize(n);
+  columns.trajectory.resize(float_offset[chunk_count]);
+  tbb::parallel_for(std::size_t{0}, chunk_count, [&](std::size_t chunk) {
+    const GeneratedChunk& g = chunks[chunk];
+    const std::size_t first = chunk * kChunkEdges;
+    for (std::size_t j = 0; j < g.steps.size(); ++j) {
+      const std::size_t i = first + j;
+      for (std::size_t c = kPoseDim; c < sd; ++c) columns.start_free[(c - kPoseDim) * n + i] = g.starts[j][c];
+      for (std::size_t c = 0; c < sd; ++c) columns.end[c * n + i] = g.ends[j][c];
+      for (std::size_t c = 0; c < cd; ++c) columns.control[c * n + i] = g.controls[j][c];
+      columns.steps[i] = g.steps[j];
+    }
+    std::copy(g.trajectory.begin(), g.trajectory.end(),
+              columns.trajectory.begin() + static_cast<std::ptrdiff_t>(float_offset[chunk]));
+  });
+  return columns;
+}
+
+EdgeBundle generateBundle(const System& system, const BundleGenerationOptions& options) {
+  return EdgeBundle(system, generateBundleColumns(system, options), system.name() + " (generated)");
+}
+
+}  // namespace bboe

@@ -1,0 +1,80 @@
+#include "framework/bundle/bundle_generator.h"
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include "framework/bundle/bundle_file.h"
+#include "framework/bundle/bundle_test_support.h"
+#include "framework/core/angles.h"
+
+namespace bboe {
+namespace {
+
+class BundleGeneratorTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::shared_ptr<const System> system_ = testing::builtinSystem(GetParam());
+};
+
+TEST_P(BundleGeneratorTest, IsBitIdenticalWhateverTheThreadCount) {
+  const BundleGenerationOptions options{3000, 42};
+  std::string reference;
+  for (int threads : {1, 2, 4}) {
+    tbb::task_arena arena(threads);
+    const std::string bytes = arena.execute([&] {
+      return serializeBundle(bundleIdentityOf(*system_), generateBundleColumns(*system_, options));
+    });
+    if (reference.empty()) reference = bytes;
+    EXPECT_EQ(bytes, reference) << threads << " threads";
+  }
+}
+
+TEST_P(BundleGeneratorTest, SeedsGiveDifferentBundles) {
+  const BundleColumns a = generateBundleColumns(*system_, {200, 1});
+  const BundleColumns b = generateBundleColumns(*system_, {200, 2});
+  EXPECT_NE(a.end, b.end);
+}
+
+TEST_P(BundleGeneratorTest, EdgesAreTheIntegratedMotionOfTheirControl) {
+  const EdgeBundle bundle = generateBundle(*system_, {500, 7});
+  ASSERT_EQ(bundle.size(), 500u);
+  const int dim = system_->stateDim();
+  for (std::size_t i = 0; i < bundle.size(); ++i) {
+    State x = bundle.startState(i);
+    EXPECT_EQ(x.head(3), State::Zero(3)) << "edge " << i;
+    EXPECT_TRUE(system_->stateInBounds(x)) << "edge " << i;
+    EXPECT_TRUE(system_->controlInBounds(bundle.control(i))) << "edge " << i;
+    EXPECT_GE(bundle.steps(i), system_->minEdgeSteps());
+    EXPECT_LE(bundle.steps(i), system_->maxEdgeSteps());
+    const auto trajectory = bundle.trajectory(i);
+    ASSERT_EQ(trajectory.size(), static_cast<std::size_t>(bundle.steps(i) * dim));
+    for (int k = 0; k < bundle.steps(i); ++k) {
+      x = system_->step(x, bundle.control(i));
+      ASSERT_TRUE(system_->stateInBounds(x)) << "edge " << i << " step " << k;
+      for (int c = 0; c < dim; ++c) EXPECT_EQ(trajectory[k * dim + c], static_cast<float>(x[c]));
+    }
+    EXPECT_EQ(x, bundle.endState(i)) << "edge " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Systems, BundleGeneratorTest, ::testing::ValuesIn(testing::builtinSystemNames()));
+
+TEST(BundleGeneratorCarWithTrailer, SamplesTheHitchAngleWithTheCarAtYawZero) {
+  const auto system = testing::builtinSystem("car_with_trailer");
+  const EdgeBundle bundle = generateBundle(*system, {2000, 3});
+  double smallest = 0.0;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < bundle.size(); ++i) {
+    const State start = bundle.startState(i);
+    double hitch = 0.0;
+    system->nonPoseCoordinates(start, &hitch);
+    EXPECT_DOUBLE_EQ(hitch, -start[3]);  // yaw1 = -hitch when yaw0 = 0
+    smallest = std::min(smallest, hitch);
+    largest = std::max(largest, hitch);
+  }
+  // Both signs of the jackknife range (pi/4 in the default model) are covered.
+  EXPECT_LT(smallest, -0.7);
+  EXPECT_GT(largest, 0.7);
+}
+
+}  // namespace
+}  // namespace bboe

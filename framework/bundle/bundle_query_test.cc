@@ -1,0 +1,105 @@
+#include "framework/bundle/bundle_query.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "framework/bundle/bundle_generator.h"
+#include "framework/bundle/bundle_test_support.h"
+#include "framework/bundle/edge_placement.h"
+#include "framework/bundle/random_stream.h"
+#include "framework/core/input_error.h"
+
+namespace bboe {
+namespace {
+
+// A state anywhere in a 20 m box, its non-pose components within bounds.
+State randomState(const System& system, SplitMix64& rng) {
+  for (;;) {
+    State x(system.stateDim());
+    x[0] = rng.uniform(-10.0, 10.0);
+    x[1] = rng.uniform(-10.0, 10.0);
+    for (int c = 2; c < system.stateDim(); ++c) {
+      x[c] = rng.uniform(system.stateBounds().lower[c], system.stateBounds().upper[c]);
+    }
+    if (system.stateInBounds(x)) return x;
+  }
+}
+
+class BundleQueryTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::shared_ptr<const System> system_ = testing::builtinSystem(GetParam());
+  EdgeBundle bundle_ = generateBundle(*system_, {2000, 17});
+  BundleQuery query_{bundle_, *system_};
+  BundleQueryWorkspace ws_;
+};
+
+TEST_P(BundleQueryTest, NearEdgesMatchABruteForceScan) {
+  SplitMix64 rng(5);
+  const int k = system_->nonPoseDim();
+  for (EdgeDirection direction : {EdgeDirection::kForward, EdgeDirection::kBackward}) {
+    for (double theta : {0.05, 0.2, 1.0}) {
+      for (int trial = 0; trial < 20; ++trial) {
+        const State x = randomState(*system_, rng);
+        std::array<double, kMaxStateDim> mine{}, theirs{};
+        system_->nonPoseCoordinates(x, mine.data());
+        std::vector<std::uint32_t> expected;
+        for (std::size_t i = 0; i < bundle_.size(); ++i) {
+          const State edge_state =
+              direction == EdgeDirection::kForward ? bundle_.startState(i) : bundle_.endState(i);
+          system_->nonPoseCoordinates(edge_state, theirs.data());
+          double squared = 0.0;
+          for (int c = 0; c < k; ++c) squared += (mine[c] - theirs[c]) * (mine[c] - theirs[c]);
+          if (squared < theta * theta) expected.push_back(static_cast<std::uint32_t>(i));
+        }
+        query_.nearEdges(x, theta, direction, ws_);
+        EXPECT_EQ(ws_.near, expected) << "theta " << theta << " trial " << trial;
+      }
+    }
+  }
+}
+
+TEST_P(BundleQueryTest, RankedDistancesAreThoseOfThePlacedEdges) {
+  SplitMix64 rng(8);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State x = randomState(*system_, rng);
+    const State target = randomState(*system_, rng);
+    for (EdgeDirection direction : {EdgeDirection::kForward, EdgeDirection::kBackward}) {
+      RankedEdges& ranked = query_.rankNearEdges(x, target, 0.3, direction, ws_);
+      ASSERT_FALSE(ranked.empty());
+      for (std::size_t j = 0; j < ranked.size(); ++j) {
+        const RankedCandidate& candidate = ranked.at(j);
+        const State placed = direction == EdgeDirection::kForward
+                                 ? placedEnd(*system_, bundle_, candidate.edge, x)
+                                 : placedStartBackward(*system_, bundle_, candidate.edge, x);
+        const double expected = std::pow(system_->distance(placed, target), 2);
+        ASSERT_NEAR(candidate.squared_distance, expected, 1e-9 * (1.0 + expected)) << "edge " << candidate.edge;
+      }
+      // The best edge is no farther than any other.
+      const double best = ranked.rank(0).squared_distance;
+      for (std::size_t j = 0; j < ranked.size(); ++j) EXPECT_LE(best, ranked.at(j).squared_distance);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Systems, BundleQueryTest, ::testing::ValuesIn(testing::builtinSystemNames()));
+
+TEST(BundleQueryDiffDrive, EveryEdgeIsNearEveryState) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle bundle = generateBundle(*system, {100, 1});
+  const BundleQuery query(bundle, *system);
+  BundleQueryWorkspace ws;
+  query.nearEdges(State::Zero(3), 0.0, EdgeDirection::kForward, ws);
+  EXPECT_EQ(ws.near.size(), 100u);
+  EXPECT_EQ(query.rankNearEdges(State::Zero(3), State::Ones(3), 0.0, EdgeDirection::kForward, ws).size(), 100u);
+}
+
+TEST(BundleQueryIdentity, RefusesAnotherSystem) {
+  const auto unicycle = testing::builtinSystem("unicycle");
+  const auto diff_drive = testing::builtinSystem("diff_drive");
+  const EdgeBundle bundle = generateBundle(*unicycle, {10, 1});
+  EXPECT_THROW(BundleQuery(bundle, *diff_drive), InputError);
+}
+
+}  // namespace
+}  // namespace bboe

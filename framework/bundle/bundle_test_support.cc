@@ -1,0 +1,27 @@
+#include "framework/bundle/bundle_test_support.h"
+
+#include "framework/bundle/random_stream.h"
+#include "systems/system_registry.h"
+
+namespace bboe::testing {
+
+const std::vector<std::string>& builtinSystemNames() {
+  static const std::vector<std::string> names = {"diff_drive", "unicycle", "car_with_trailer"};
+  return names;
+}
+
+std::shared_ptr<const System> builtinSystem(const std::string& name) { return builtinSystems().makeDefault(name); }
+
+World clutteredWorld(int count, std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  std::vector<Polygon> obstacles;
+  for (int i = 0; i < count; ++i) {
+    const double cx = rng.uniform(-9.5, 9.5);
+    const double cy = rng.uniform(-9.5, 9.5);
+    const double h = 0.5 * rng.uniform(0.2, 0.8);
+    obstacles.push_back({{{cx - h, cy - h}, {cx + h, cy - h}, {cx + h, cy + h}, {cx - h, cy + h}}});
+  }
+  return World(Aabb{-10.0, -10.0, 10.0, 10.0}, std::move(obstacles));
+}
+
+}  // namespace bboe::testing

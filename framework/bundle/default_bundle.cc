@@ -1,0 +1,63 @@
+#include "framework/bundle/default_bundle.h"
+
+#include <fmt/core.h>
+
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <utility>
+
+#include "framework/bundle/bundle_file.h"
+#include "framework/bundle/bundle_generator.h"
+#include "framework/core/input_error.h"
+
+namespace bboe {
+namespace {
+
+const char* nonEmptyEnv(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && value[0] != '\0' ? value : nullptr;
+}
+
+}  // namespace
+
+std::filesystem::path bundleCacheDirectory() {
+  if (const char* dir = nonEmptyEnv("BBOE_CACHE_DIR")) return dir;
+  if (const char* xdg = nonEmptyEnv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "bboe";
+  if (const char* home = nonEmptyEnv("HOME")) return std::filesystem::path(home) / ".cache" / "bboe";
+  throw InputError("", "BBOE_CACHE_DIR", "no cache folder: set BBOE_CACHE_DIR, XDG_CACHE_HOME or HOME");
+}
+
+std::filesystem::path defaultBundlePath(const System& system) {
+  return bundleCacheDirectory() / fmt::format("{}-{:016x}-v{}-n{}-s{}.bboe", system.name(), system.parameterHash(),
+                                              kBundleFormatVersion, kDefaultBundleEdges, kDefaultBundleSeed);
+}
+
+const EdgeBundle& defaultBundle(const System& system) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::uint64_t>, std::unique_ptr<const EdgeBundle>> bundles;
+
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = bundles[{system.name(), system.parameterHash()}];
+  if (slot) return *slot;
+
+  const std::filesystem::path path = defaultBundlePath(system);
+  std::error_code error;
+  if (std::filesystem::exists(path, error)) {
+    try {
+      slot = std::make_unique<const EdgeBundle>(loadBundle(path.string(), system));
+      return *slot;
+    } catch (const InputError&) {
+      // Fall through: a damaged cache entry is replaced by a fresh one.
+    }
+  }
+  EdgeBundle generated = generateBundle(system, {kDefaultBundleEdges, kDefaultBundleSeed});
+  std::filesystem::create_directories(path.parent_path(), error);
+  if (error) throw InputError(path.parent_path().string(), "", "cannot create the bundle cache: " + error.message());
+  saveBundle(generated, path.string());
+  slot = std::make_unique<const EdgeBundle>(std::move(generated));
+  return *slot;
+}
+
+}  // namespace bboe

@@ -1,0 +1,138 @@
+#include "framework/bundle/edge_propagator.h"
+
+#include <gtest/gtest.h>
+
+#include "framework/bundle/bundle_generator.h"
+#include "framework/bundle/bundle_test_support.h"
+#include "framework/bundle/edge_placement.h"
+#include "framework/bundle/random_stream.h"
+
+namespace bboe {
+namespace {
+
+constexpr double kExact = 1e-9;
+
+Pose2 randomPose(SplitMix64& rng) { return {rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)}; }
+
+class EdgePropagatorTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  // A tree state at `pose` whose non-pose part is edge i's own start: the placed edge is then
+  // the true motion for every system.
+  State matchingState(std::size_t i, const Pose2& pose) const { return system_->transform(bundle_.startState(i), pose); }
+  std::size_t randomEdge(SplitMix64& rng) const {
+    return static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(bundle_.size()) - 1));
+  }
+
+  std::shared_ptr<const System> system_ = testing::builtinSystem(GetParam());
+  EdgeBundle bundle_ = generateBundle(*system_, {1000, 23});
+  World open_world_{Aabb{-1e3, -1e3, 1e3, 1e3}, {}};
+  ValidityWorkspace ws_;
+};
+
+TEST_P(EdgePropagatorTest, ForwardPlacementMatchesReintegration) {
+  const EdgePropagator propagator(*system_, bundle_, open_world_);
+  const double position_bound = floatTrajectoryMargin(*system_, bundle_.maxTrajectoryPositionMagnitude());
+  SplitMix64 rng(1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t i = randomEdge(rng);
+    const Pose2 pose = randomPose(rng);
+    const State x = matchingState(i, pose);
+    State reintegrated = x;
+    for (int k = 0; k < bundle_.steps(i); ++k) {
+      reintegrated = system_->step(reintegrated, bundle_.control(i));
+      const State from_float = placedTrajectoryState(*system_, bundle_, i, k, pose);
+      ASSERT_LE(System::positionDistance(from_float, reintegrated), position_bound) << "edge " << i << " step " << k;
+    }
+    EXPECT_LT(system_->distance(placedEnd(*system_, bundle_, i, x), reintegrated), kExact) << "edge " << i;
+    const EdgeMotion motion = propagator.propagate(i, x, ws_);
+    ASSERT_TRUE(motion.success());
+    EXPECT_LT(system_->distance(motion.state, reintegrated), kExact);
+  }
+}
+
+TEST_P(EdgePropagatorTest, BackwardPlacementEndsAtTheGivenState) {
+  SplitMix64 rng(2);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t i = randomEdge(rng);
+    const State g = system_->transform(bundle_.endState(i), randomPose(rng));
+    State x = placedStartBackward(*system_, bundle_, i, g);
+    const Pose2 start_pose = backwardStartPose(*system_, bundle_, i, g);
+    EXPECT_LT(system_->distance(x, system_->transform(bundle_.startState(i), start_pose)), kExact);
+    for (int k = 0; k < bundle_.steps(i); ++k) x = system_->step(x, bundle_.control(i));
+    EXPECT_LT(system_->distance(x, g), kExact) << "edge " << i;
+  }
+}
+
+TEST_P(EdgePropagatorTest, FloatCheckIsNeverMorePermissiveThanReintegration) {
+  const World world = testing::clutteredWorld(150, 99);
+  const EdgePropagator propagator(*system_, bundle_, world);
+  SplitMix64 rng(3);
+  int agreements = 0;
+  int placements = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t i = randomEdge(rng);
+    const Pose2 pose = randomPose(rng);
+    const State x = matchingState(i, pose);
+    if (!propagator.exactChecker().isValid(x, ws_)) continue;
+    ++placements;
+    const int float_steps = propagator.checkPlaced(i, pose, ws_);
+    const EdgeMotion exact = propagator.propagate(i, x, ws_);
+    ASSERT_LE(float_steps, exact.valid_steps) << "edge " << i;
+    agreements += float_steps == exact.valid_steps;
+    if (!exact.success()) {
+      // The report names the first invalid step: the state before it is valid, it is not.
+      State reintegrated = x;
+      for (int k = 0; k < exact.valid_steps; ++k) reintegrated = system_->step(reintegrated, bundle_.control(i));
+      EXPECT_EQ(exact.state, reintegrated);
+      EXPECT_FALSE(propagator.exactChecker().isValid(system_->step(reintegrated, bundle_.control(i)), ws_));
+    }
+  }
+  // The margin is a few micrometres: it should almost never change the verdict.
+  EXPECT_GT(placements, 1500);
+  EXPECT_GE(agreements, placements * 99 / 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Systems, EdgePropagatorTest, ::testing::ValuesIn(testing::builtinSystemNames()));
+
+TEST(EdgePropagatorDiffDrive, ExtendUsesThePlacedEdgeAndItsExactEnd) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle bundle = generateBundle(*system, {500, 4});
+  const World world = testing::clutteredWorld(100, 5);
+  const EdgePropagator propagator(*system, bundle, world);
+  ValidityWorkspace ws;
+  SplitMix64 rng(6);
+  int successes = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const auto i = static_cast<std::size_t>(rng.uniformInt(0, 499));
+    const State x = system->transform(State::Zero(3), randomPose(rng));
+    if (!propagator.exactChecker().isValid(x, ws)) continue;
+    const EdgeMotion motion = propagator.extend(i, x, ws);
+    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, System::poseOf(x), ws));
+    if (!motion.success()) continue;
+    ++successes;
+    EXPECT_EQ(motion.state, placedEnd(*system, bundle, i, x));
+    EXPECT_TRUE(propagator.propagate(i, x, ws).success());
+  }
+  EXPECT_GT(successes, 100);
+}
+
+TEST(EdgePropagatorBackward, ChecksThePlacedStartAndTrajectory) {
+  const auto system = testing::builtinSystem("unicycle");
+  const EdgeBundle bundle = generateBundle(*system, {300, 8});
+  const World world = testing::clutteredWorld(100, 5);
+  const EdgePropagator propagator(*system, bundle, world);
+  ValidityWorkspace ws;
+  SplitMix64 rng(9);
+  for (int trial = 0; trial < 500; ++trial) {
+    const auto i = static_cast<std::size_t>(rng.uniformInt(0, 299));
+    const State g = system->transform(bundle.endState(i), randomPose(rng));
+    const EdgeMotion motion = propagator.extendBackward(i, g, ws);
+    EXPECT_LT(system->distance(motion.state, placedStartBackward(*system, bundle, i, g)), kExact);
+    if (!motion.success()) continue;
+    // A successful backward edge is valid when re-integrated forward from its start.
+    EXPECT_TRUE(propagator.propagate(i, motion.state, ws).success()) << "edge " << i;
+  }
+}
+
+}  // namespace
+}  // namespace bboe

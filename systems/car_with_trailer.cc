@@ -74,6 +74,7 @@ std::unique_ptr<System> makeCarWithTrailer(const YAML::Node& node, const std::st
   if (max_steering >= 0.5 * std::numbers::pi) model.fail("max_steering_abs", "must be below pi/2 (tan diverges)");
   d.control_bounds.lower[1] = -max_steering;
   d.control_bounds.upper[1] = max_steering;
+  d.max_acceleration = model.number("max_acc_abs", NumberRange::kNonNegative);
   readSharedModelValues(model, d);
 
   CarWithTrailerParameters p;

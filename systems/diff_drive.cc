@@ -44,6 +44,8 @@ std::unique_ptr<System> makeDiffDrive(const YAML::Node& node, const std::string&
   std::tie(d.control_bounds.lower[0], d.control_bounds.upper[0]) = model.interval("min_vel", "max_vel");
   std::tie(d.control_bounds.lower[1], d.control_bounds.upper[1]) =
       model.interval("min_angular_vel", "max_angular_vel");
+  d.max_acceleration = model.number("max_acc_abs", NumberRange::kNonNegative);
+  d.max_angular_acceleration = model.number("max_angular_acc", NumberRange::kNonNegative);
   readSharedModelValues(model, d);
   return std::make_unique<DiffDrive>(std::move(d), BoxBody::read(model, "size"));
 }

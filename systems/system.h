@@ -3,6 +3,7 @@
 // One immutable System is shared by all threads; callers own their scratch memory.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct SystemDescription {
   State distance_weights;           // per component; x and y share one weight
   std::vector<std::string> state_names;
   std::vector<std::string> control_names;
+  // How fast the linear (m/s^2) and angular (rad/s^2) velocities may change on a real robot;
+  // infinite where the model sets none. Only the smoother honours them (the planners' dynamics
+  // do not), so parameterHash leaves them out.
+  double max_acceleration = std::numeric_limits<double>::infinity();
+  double max_angular_acceleration = std::numeric_limits<double>::infinity();
 };
 
 class System {

@@ -54,6 +54,8 @@ std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& 
   const double max_angular_acc = model.number("max_angular_acc", NumberRange::kNonNegative);
   d.control_bounds.lower << -max_acc, -max_angular_acc;
   d.control_bounds.upper << max_acc, max_angular_acc;
+  d.max_acceleration = max_acc;
+  d.max_angular_acceleration = max_angular_acc;
   readSharedModelValues(model, d);
   return std::make_unique<Unicycle>(std::move(d), BoxBody::read(model, "size"));
 }

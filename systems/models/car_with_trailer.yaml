@@ -11,6 +11,7 @@ hitch_lengths: [0.5]
 max_vel: 0.5
 min_vel: -0.1
 max_steering_abs: 1.047198  # pi / 3
+max_acc_abs: 0.25           # BBoE extension (as dynobench's unicycle2_v0): |dv/dt| the smoother honours
 max_angular_vel: 10         # dynobench's time lower bound only; unused by BBoE
 diff_max_abs: 0.785398      # jackknife limit on |yaw0 - yaw1|: dynobench's default pi / 4
 distance_weights: [1, 0.5, 0.5]  # (x, y) share the first weight

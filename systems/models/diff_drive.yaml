@@ -6,6 +6,8 @@ max_vel: 0.5
 min_vel: -0.5
 max_angular_vel: 0.5
 min_angular_vel: -0.5
+max_acc_abs: 0.25           # BBoE extension (as dynobench's unicycle2_v0): limits the smoother honours
+max_angular_acc: 0.25
 distance_weights: [1, 0.5]  # (x, y) share the first weight
 dt: 0.1
 # BBoE extension: bundle edge durations in whole dt steps, [min, max].

@@ -13,12 +13,19 @@ struct ValidationReport {
   bool valid = false;
   std::string verdict;        // one line: "valid: 12 segments, 341 steps, cost 17.30" or the first failure
   int failed_segment = -1;    // index of the first failing segment, -1 when none
+  int failed_step = -1;       // within failed_segment: 0 its first state, k after k steps; -1 when none
   double recomputed_cost = 0.0;
   int steps = 0;
 };
 
 inline constexpr double kEndStateTolerance = 1e-6;
 
+// Checks, first failure wins: solved; system name; start (1e-6) and dt against the scenario's
+// system; every segment's duration (a positive whole number of dt steps), control dimension
+// and bounds; then re-integrates each segment from the previous recorded end, checking state
+// bounds and collision at every step, and the recorded end (kEndStateTolerance, angles
+// wrapped); the last end in the goal region; the recorded cost against the recomputed (x, y)
+// path length (1e-6 relative). Only states at whole steps are checked, never between them.
 ValidationReport validateSolution(const Scenario& scenario, const Solution& solution);
 
 }  // namespace bboe

@@ -1,0 +1,197 @@
+// The validator re-checks states with System and World directly, not through
+// StateValidityChecker: the planners use that class, and a bug in it must not be able to
+// hide itself by being run twice.
+#include "framework/validation/validator.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "framework/core/angles.h"
+
+namespace bboe {
+
+namespace {
+
+// Durations are whole dt steps up to float rounding of their decimal representation.
+constexpr double kStepRelativeTolerance = 1e-9;
+constexpr double kStartTolerance = 1e-6;
+constexpr double kCostRelativeTolerance = 1e-6;
+// Guards the step-count conversion and keeps a corrupt duration from running for hours.
+constexpr double kMaxSegmentSteps = 1e7;
+
+template <typename Vector>
+std::string formatVector(const Vector& v) {
+  return fmt::format("({:.6g})", fmt::join(v.begin(), v.end(), ", "));
+}
+
+// The largest componentwise difference, angle components compared as shortest rotations.
+double stateDifference(const System& system, const State& a, const State& b) {
+  State delta = a - b;
+  for (int i : system.angleIndices()) delta[i] = angleDifference(a[i], b[i]);
+  return delta.cwiseAbs().maxCoeff();
+}
+
+struct Failure {
+  int segment = -1;  // -1 for failures of the whole solution
+  int step = -1;     // -1 for failures of a whole segment
+  std::string message;
+};
+
+class SolutionChecker {
+ public:
+  SolutionChecker(const Scenario& scenario, const Solution& solution)
+      : scenario_(scenario), solution_(solution), system_(*scenario.system), world_(scenario.world) {}
+
+  std::optional<Failure> run() {
+    if (!solution_.solved) return Failure{-1, -1, "not solved"};
+    if (auto f = checkHeader()) return f;
+    for (std::size_t i = 0; i < solution_.segments.size(); ++i) {
+      if (auto f = checkSegmentShape(static_cast<int>(i))) return f;
+    }
+    if (auto f = checkState(solution_.start, 0, 0)) return f;
+    for (std::size_t i = 0; i < solution_.segments.size(); ++i) {
+      if (auto f = reintegrateSegment(static_cast<int>(i))) return f;
+    }
+    if (auto f = checkGoal()) return f;
+    return checkCost();
+  }
+
+  double recomputedCost() const { return cost_; }
+  int steps() const { return steps_; }
+
+ private:
+  std::optional<Failure> checkHeader() const {
+    if (solution_.system != system_.name()) {
+      return Failure{-1, -1, fmt::format("system '{}' does not match the scenario's '{}'", solution_.system, system_.name())};
+    }
+    if (solution_.start.size() != system_.stateDim()) {
+      return Failure{-1, -1, fmt::format("start has {} components, {} has {}", solution_.start.size(), system_.name(),
+                                     system_.stateDim())};
+    }
+    if (stateDifference(system_, solution_.start, scenario_.start) > kStartTolerance) {
+      return Failure{-1, -1, fmt::format("start {} differs from the scenario start {}", formatVector(solution_.start),
+                                     formatVector(scenario_.start))};
+    }
+    if (std::abs(solution_.dt - system_.dt()) > kStepRelativeTolerance * system_.dt()) {
+      return Failure{-1, -1, fmt::format("dt {} differs from the system's {}", solution_.dt, system_.dt())};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Failure> checkSegmentShape(int index) const {
+    const Segment& s = solution_.segments[static_cast<std::size_t>(index)];
+    if (!stepCount(s.duration)) {
+      return Failure{index, -1, fmt::format("duration {} is not a positive whole number of dt steps ({})", s.duration,
+                                        system_.dt())};
+    }
+    if (s.control.size() != system_.controlDim()) {
+      return Failure{index, -1, fmt::format("control has {} components, {} has {}", s.control.size(), system_.name(),
+                                        system_.controlDim())};
+    }
+    if (!system_.controlInBounds(s.control)) {
+      const ControlBounds& b = system_.controlBounds();
+      return Failure{index, -1, fmt::format("control {} outside the bounds [{}, {}]", formatVector(s.control),
+                                        formatVector(b.lower), formatVector(b.upper))};
+    }
+    if (s.end.size() != system_.stateDim()) {
+      return Failure{index, -1, fmt::format("end has {} components, {} has {}", s.end.size(), system_.name(),
+                                        system_.stateDim())};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<int> stepCount(double duration) const {
+    const double steps = duration / system_.dt();
+    if (!(steps >= 0.5 && steps <= kMaxSegmentSteps)) return std::nullopt;
+    const double whole = std::round(steps);
+    if (std::abs(whole * system_.dt() - duration) > kStepRelativeTolerance * duration) return std::nullopt;
+    return static_cast<int>(whole);
+  }
+
+  // Step 0 is the state the segment starts from, step k the state after k integration steps.
+  std::optional<Failure> checkState(const State& x, int segment, int step) {
+    if (!system_.stateInBounds(x)) {
+      return Failure{segment, step, fmt::format("state {} out of the state bounds", formatVector(x))};
+    }
+    system_.footprint(x, footprint_);
+    if (!world_.isValid(footprint_)) {
+      return Failure{segment, step, fmt::format("collision (obstacle or world boundary) at {}", formatVector(x))};
+    }
+    return std::nullopt;
+  }
+
+  // Integrates from the previous recorded end, so one bad segment is reported as itself and
+  // does not shift every segment after it.
+  std::optional<Failure> reintegrateSegment(int index) {
+    const Segment& s = solution_.segments[static_cast<std::size_t>(index)];
+    State x = index == 0 ? solution_.start : solution_.segments[static_cast<std::size_t>(index) - 1].end;
+    if (index > 0) {
+      if (auto f = checkState(x, index, 0)) return f;
+    }
+    const int steps = *stepCount(s.duration);
+    for (int k = 1; k <= steps; ++k) {
+      State next = system_.step(x, s.control);
+      cost_ += System::positionDistance(x, next);
+      ++steps_;
+      x = std::move(next);
+      if (auto f = checkState(x, index, k)) return f;
+    }
+    const double gap = stateDifference(system_, s.end, x);
+    if (!(gap <= kEndStateTolerance)) {
+      return Failure{index, -1, fmt::format("recorded end {} differs from the re-integrated {} by {:.3g} (tolerance {:g})",
+                                        formatVector(s.end), formatVector(x), gap, kEndStateTolerance)};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Failure> checkGoal() const {
+    const bool empty = solution_.segments.empty();
+    const State& last = empty ? solution_.start : solution_.segments.back().end;
+    if (scenario_.goal.contains(last)) return std::nullopt;
+    return Failure{static_cast<int>(solution_.segments.size()) - 1, -1,
+                   fmt::format("end {} is not in the goal region around {}", formatVector(last),
+                               formatVector(scenario_.goal.goal))};
+  }
+
+  std::optional<Failure> checkCost() const {
+    if (std::abs(solution_.cost - cost_) <= kCostRelativeTolerance * cost_ + 1e-12) return std::nullopt;
+    return Failure{-1, -1, fmt::format("recorded cost {} differs from the recomputed {}", solution_.cost, cost_)};
+  }
+
+  const Scenario& scenario_;
+  const Solution& solution_;
+  const System& system_;
+  const World& world_;
+  Footprint footprint_;
+  double cost_ = 0.0;
+  int steps_ = 0;
+};
+
+}  // namespace
+
+ValidationReport validateSolution(const Scenario& scenario, const Solution& solution) {
+  SolutionChecker checker(scenario, solution);
+  const std::optional<Failure> failure = checker.run();
+  ValidationReport report;
+  report.recomputed_cost = checker.recomputedCost();
+  report.steps = checker.steps();
+  if (!failure) {
+    report.valid = true;
+    report.verdict = fmt::format("valid: {} segments, {} steps, cost {:.2f}", solution.segments.size(), report.steps,
+                                 report.recomputed_cost);
+    return report;
+  }
+  report.failed_segment = failure->segment;
+  report.failed_step = failure->step;
+  std::string where;
+  if (failure->segment >= 0) where += fmt::format("segment {}", failure->segment);
+  if (failure->step >= 0) where += fmt::format(" step {}", failure->step);
+  report.verdict = where.empty() ? fmt::format("invalid: {}", failure->message)
+                                 : fmt::format("invalid: {}: {}", where, failure->message);
+  return report;
+}
+
+}  // namespace bboe

@@ -1,0 +1,204 @@
+#include "framework/validation/validator.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "systems/system_registry.h"
+
+namespace bboe {
+namespace {
+
+// 10 x 10 m, one 2 x 2 m box spanning x 4..6, y 2..4. The valid route runs east along y = 1
+// under the box, then turns left towards the goal at (7, 2).
+constexpr const char* kScenarioYaml = R"(
+name: validator_test
+environment:
+  min: [0, 0]
+  max: [10, 10]
+  obstacles:
+    - type: box
+      center: [5, 3]
+      size: [2, 2]
+robots:
+  - type: diff_drive
+    start: [1, 1, 0]
+    goal: [7, 2, 0]
+goal_tolerance:
+  position: 0.5
+)";
+
+Control control(double v, double w) {
+  Control u(2);
+  u << v, w;
+  return u;
+}
+
+// Builds a solution the way a planner would: ends and cost from integrating with System::step.
+class SolutionBuilder {
+ public:
+  explicit SolutionBuilder(const Scenario& scenario) : system_(*scenario.system), state_(scenario.start) {
+    solution_.scenario = scenario.name;
+    solution_.system = system_.name();
+    solution_.planner_name = "by_hand";
+    solution_.solved = true;
+    solution_.dt = system_.dt();
+    solution_.start = scenario.start;
+  }
+
+  SolutionBuilder& then(const Control& u, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      const State next = system_.step(state_, u);
+      solution_.cost += System::positionDistance(state_, next);
+      state_ = next;
+    }
+    solution_.segments.push_back({u, steps * system_.dt(), state_});
+    return *this;
+  }
+
+  Solution build() const { return solution_; }
+
+ private:
+  const System& system_;
+  State state_;
+  Solution solution_;
+};
+
+class ValidatorTest : public ::testing::Test {
+ protected:
+  ValidatorTest() : scenario_(parseScenario(kScenarioYaml, "validator_test.yaml", builtinSystems())) {}
+
+  // 10 s straight east to (6, 1), then 3 s on a 1 m radius left arc: ends near (7.0, 1.93).
+  Solution validSolution() const {
+    return SolutionBuilder(scenario_).then(control(0.5, 0.0), 100).then(control(0.5, 0.5), 30).build();
+  }
+
+  ValidationReport validate(const Solution& s) const { return validateSolution(scenario_, s); }
+
+  Scenario scenario_;
+};
+
+void expectInvalid(const ValidationReport& report, int segment, const std::string& words) {
+  EXPECT_FALSE(report.valid);
+  EXPECT_EQ(report.failed_segment, segment) << report.verdict;
+  EXPECT_NE(report.verdict.find(words), std::string::npos) << report.verdict;
+  EXPECT_EQ(report.verdict.rfind("invalid: ", 0), 0u) << report.verdict;
+  EXPECT_EQ(report.verdict.find('\n'), std::string::npos) << report.verdict;
+}
+
+TEST_F(ValidatorTest, AcceptsAHandBuiltSolution) {
+  const ValidationReport report = validate(validSolution());
+  EXPECT_TRUE(report.valid) << report.verdict;
+  EXPECT_EQ(report.failed_segment, -1);
+  EXPECT_EQ(report.steps, 130);
+  // 5 m straight plus a 1.5 m arc; per-step chords fall short of the arc by far less than 1e-3.
+  EXPECT_NEAR(report.recomputed_cost, 6.5, 1e-3);
+  EXPECT_EQ(report.verdict, "valid: 2 segments, 130 steps, cost 6.50");
+}
+
+TEST_F(ValidatorTest, ComparesEndAnglesWrapped) {
+  Solution s = validSolution();
+  s.segments[1].end[2] += 2.0 * std::numbers::pi;
+  EXPECT_TRUE(validate(s).valid) << validate(s).verdict;
+}
+
+TEST_F(ValidatorTest, AcceptsAnEndWithinTheTolerance) {
+  Solution s = validSolution();
+  s.segments[0].end[1] += 0.1 * kEndStateTolerance;
+  EXPECT_TRUE(validate(s).valid) << validate(s).verdict;
+}
+
+TEST_F(ValidatorTest, CatchesATamperedControl) {
+  Solution s = validSolution();
+  s.segments[1].control[1] = 0.45;  // still within bounds, but the recorded end no longer follows
+  expectInvalid(validate(s), 1, "recorded end");
+}
+
+TEST_F(ValidatorTest, CatchesATamperedEnd) {
+  Solution s = validSolution();
+  s.segments[0].end[1] += 1e-3;
+  expectInvalid(validate(s), 0, "recorded end");
+}
+
+TEST_F(ValidatorTest, CatchesASegmentThroughTheObstacle) {
+  // East to x = 3.6, a tight left turn below the box, then north straight into it.
+  const Solution s = SolutionBuilder(scenario_)
+                         .then(control(0.5, 0.0), 52)
+                         .then(control(0.25, 0.5), 30)
+                         .then(control(0.5, 0.0), 40)
+                         .build();
+  const ValidationReport report = validate(s);
+  expectInvalid(report, 2, "collision");
+  EXPECT_GT(report.failed_step, 0);
+  EXPECT_NE(report.verdict.find("segment 2 step " + std::to_string(report.failed_step) + ":"), std::string::npos)
+      << report.verdict;
+}
+
+TEST_F(ValidatorTest, CatchesLeavingTheWorld) {
+  const Solution s = SolutionBuilder(scenario_).then(control(-0.5, 0.0), 30).build();
+  expectInvalid(validate(s), 0, "world boundary");
+}
+
+TEST_F(ValidatorTest, CatchesAMissedGoal) {
+  const Solution s = SolutionBuilder(scenario_).then(control(0.5, 0.0), 100).build();
+  expectInvalid(validate(s), 0, "not in the goal region");
+}
+
+TEST_F(ValidatorTest, CatchesAControlOutOfBounds) {
+  // Consistent ends, so only the bound itself can be at fault.
+  const Solution s = SolutionBuilder(scenario_).then(control(0.5, 0.0), 90).then(control(0.6, 0.5), 30).build();
+  expectInvalid(validate(s), 1, "outside the bounds");
+}
+
+TEST_F(ValidatorTest, CatchesANonIntegerDuration) {
+  Solution s = validSolution();
+  s.segments[0].duration = 10.05;
+  expectInvalid(validate(s), 0, "whole number of dt steps");
+}
+
+TEST_F(ValidatorTest, CatchesAZeroDuration) {
+  Solution s = validSolution();
+  s.segments[1].duration = 0.0;
+  expectInvalid(validate(s), 1, "whole number of dt steps");
+}
+
+TEST_F(ValidatorTest, CatchesAWrongSystemName) {
+  Solution s = validSolution();
+  s.system = "unicycle";
+  expectInvalid(validate(s), -1, "does not match");
+}
+
+TEST_F(ValidatorTest, CatchesAWrongStart) {
+  Solution s = validSolution();
+  s.start[0] += 1e-3;
+  expectInvalid(validate(s), -1, "scenario start");
+}
+
+TEST_F(ValidatorTest, CatchesAWrongDt) {
+  Solution s = validSolution();
+  s.dt = 0.05;
+  expectInvalid(validate(s), -1, "dt");
+}
+
+TEST_F(ValidatorTest, CatchesAControlOfTheWrongDimension) {
+  Solution s = validSolution();
+  s.segments[1].control = Control::Constant(3, 0.1);
+  expectInvalid(validate(s), 1, "control has 3 components");
+}
+
+TEST_F(ValidatorTest, CatchesAWrongRecordedCost) {
+  Solution s = validSolution();
+  s.cost *= 1.0 + 1e-5;
+  const ValidationReport report = validate(s);
+  expectInvalid(report, -1, "recorded cost");
+  EXPECT_NEAR(report.recomputed_cost, validSolution().cost, 1e-12);
+}
+
+TEST_F(ValidatorTest, ReportsAnUnsolvedSolutionAsInvalid) {
+  Solution s = validSolution();
+  s.solved = false;
+  expectInvalid(validate(s), -1, "not solved");
+}
+
+}  // namespace
+}  // namespace bboe

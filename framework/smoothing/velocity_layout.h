@@ -1,0 +1,44 @@
+#pragma once
+// Where a system's velocities live in a solution and how fast they may change: the smoother
+// scales them along the path, the limit checks measure them.
+
+#include <string>
+#include <vector>
+
+#include "framework/solution/solution.h"
+#include "systems/system.h"
+
+namespace bboe {
+
+struct VelocityChannel {
+  std::string name;     // "v" or "w"
+  int index = 0;        // a control index (first-order systems) or a state index (second-order)
+  double lower = 0.0;   // velocity bounds
+  double upper = 0.0;
+  double max_acceleration = 0.0;
+};
+
+struct VelocityLayout {
+  // Second-order systems (the unicycle) carry their velocities in the state and are driven by
+  // accelerations; first-order ones (diff_drive, the car) take velocities as controls.
+  bool in_state = false;
+  std::vector<VelocityChannel> channels;
+  // First-order control components that are not velocities (the car's steering angle phi).
+  std::vector<int> steering_controls;
+};
+
+// Throws InputError(system name, "system", ...) for a system the smoother does not know.
+VelocityLayout velocityLayout(const System& system);
+
+// The velocities of every channel along a solution, one row per instant: for first-order
+// systems at rest before the first step, each step's control, at rest after the last; for
+// second-order ones the state before the first and after every step.
+std::vector<std::vector<double>> velocityHistory(const System& system, const VelocityLayout& layout,
+                                                 const Solution& solution);
+
+// The largest |velocity change| / dt per channel over the history.
+std::vector<double> peakAccelerations(const System& system, const VelocityLayout& layout, const Solution& solution);
+
+double travelTime(const Solution& solution);
+
+}  // namespace bboe

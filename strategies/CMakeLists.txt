@@ -16,6 +16,11 @@ add_library(bboe_strategies STATIC
 )
 target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems)
 
+if(BBOE_HAVE_OMPL)
+  add_subdirectory(ompl)
+  target_link_libraries(bboe_strategies PUBLIC bboe_ompl_planners)
+endif()
+
 bboe_add_gtest(bboe_edge_selection_test
   SOURCES selection/edge_selection_test.cc
   LIBS bboe_strategies)

@@ -4,6 +4,9 @@
 #include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
 #include "strategies/search/tree_search.h"
+#ifdef BBOE_HAVE_OMPL
+#include "strategies/ompl/ompl_planners.h"
+#endif
 
 namespace bboe {
 namespace {
@@ -33,6 +36,9 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add(bundlePlanner("bboe_uni_no_strategy", "unidirectional", no_strategy, "ablation: unidirectional, best of K = 100 random near edges"));
   r.add(monteCarloPlanner("gbrrt", "bidirectional", "GBRRT (Nayak & Otte 2022): Alg. 1 with Monte-Carlo propagation in both trees"));
   r.add(monteCarloPlanner("rrt", "unidirectional", "goal-biased Monte-Carlo RRT"));
+#ifdef BBOE_HAVE_OMPL
+  registerOmplPlanners(r);
+#endif
 }
 
 }  // namespace bboe

@@ -1,0 +1,111 @@
+#include "strategies/ompl/ompl_space.h"
+
+#include <algorithm>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+namespace bboe::ompl_adapter {
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace {
+
+constexpr double kCellsPerWorldSide = 20.0;
+
+// (x, y): the first two real values of every state, the two the world bounds.
+class PositionProjection : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, const Aabb& world) : ob::ProjectionEvaluator(space) {
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, world.min_x);
+    bounds.setHigh(0, world.max_x);
+    bounds.setLow(1, world.min_y);
+    bounds.setHigh(1, world.max_y);
+    setBounds(bounds);
+  }
+
+  unsigned int getDimension() const override { return 2; }
+
+  void defaultCellSizes() override {
+    cellSizes_ = {(bounds_.high[0] - bounds_.low[0]) / kCellsPerWorldSide,
+                  (bounds_.high[1] - bounds_.low[1]) / kCellsPerWorldSide};
+  }
+
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const double* xy = state->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0)->values;
+    projection[0] = xy[0];
+    projection[1] = xy[1];
+  }
+};
+
+bool isAngle(const System& system, int index) {
+  const std::vector<int>& angles = system.angleIndices();
+  return std::find(angles.begin(), angles.end(), index) != angles.end();
+}
+
+}  // namespace
+
+ob::StateSpacePtr makeStateSpace(const System& system, const World& world) {
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  const Aabb& box = world.bounds();
+  auto position = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds position_bounds(2);
+  position_bounds.setLow(0, box.min_x);
+  position_bounds.setHigh(0, box.max_x);
+  position_bounds.setLow(1, box.min_y);
+  position_bounds.setHigh(1, box.max_y);
+  position->setBounds(position_bounds);
+  space->addSubspace(position, system.distanceWeights()[0]);
+
+  const StateBounds& bounds = system.stateBounds();
+  for (int i = 2; i < system.stateDim(); ++i) {
+    if (isAngle(system, i)) {
+      space->addSubspace(std::make_shared<ob::SO2StateSpace>(), system.distanceWeights()[i]);
+      continue;
+    }
+    auto component = std::make_shared<ob::RealVectorStateSpace>(1);
+    component->setBounds(bounds.lower[i], bounds.upper[i]);
+    space->addSubspace(component, system.distanceWeights()[i]);
+  }
+  space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), box));
+  space->lock();
+  return space;
+}
+
+oc::ControlSpacePtr makeControlSpace(const ob::StateSpacePtr& space, const System& system) {
+  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, system.controlDim());
+  ob::RealVectorBounds bounds(system.controlDim());
+  for (int i = 0; i < system.controlDim(); ++i) {
+    bounds.setLow(i, system.controlBounds().lower[i]);
+    bounds.setHigh(i, system.controlBounds().upper[i]);
+  }
+  controls->setBounds(bounds);
+  return controls;
+}
+
+// The compound space numbers its real values in our State's order (x, y, then one per subspace).
+void toOmpl(const ob::StateSpace& space, const State& x, ob::State* out) {
+  for (int i = 0; i < x.size(); ++i) *space.getValueAddressAtIndex(out, i) = x[i];
+}
+
+State fromOmpl(const ob::StateSpace& space, const ob::State* state) {
+  State x(space.getDimension());
+  for (int i = 0; i < x.size(); ++i) x[i] = *space.getValueAddressAtIndex(state, i);
+  return x;
+}
+
+void toOmpl(const Control& u, oc::Control* out) {
+  double* values = out->as<oc::RealVectorControlSpace::ControlType>()->values;
+  for (int i = 0; i < u.size(); ++i) values[i] = u[i];
+}
+
+Control fromOmpl(const oc::ControlSpace& controls, const oc::Control* control) {
+  const double* values = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+  Control u(controls.getDimension());
+  for (int i = 0; i < u.size(); ++i) u[i] = values[i];
+  return u;
+}
+
+}  // namespace bboe::ompl_adapter

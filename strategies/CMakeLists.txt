@@ -10,6 +10,7 @@ add_library(bboe_strategies STATIC
   search/tree_search.cc
   search/unidirectional_search.cc
   search/bidirectional_search.cc
+  search/rrt_star_search.cc
   bundle_extender.cc
   monte_carlo_extender.cc
   register_builtins.cc
@@ -27,4 +28,8 @@ bboe_add_gtest(bboe_edge_selection_test
 
 bboe_add_gtest(bboe_planners_test
   SOURCES planners_test.cc
+  LIBS bboe_strategies bboe_validation)
+
+bboe_add_gtest(bboe_rrt_star_test
+  SOURCES search/rrt_star_search_test.cc
   LIBS bboe_strategies bboe_validation)

@@ -3,6 +3,7 @@
 #include "framework/planning/planner_registry.h"
 #include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
+#include "strategies/search/rrt_star_search.h"
 #include "strategies/search/tree_search.h"
 #ifdef BBOE_HAVE_OMPL
 #include "strategies/ompl/ompl_planners.h"
@@ -39,6 +40,7 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
 #ifdef BBOE_HAVE_OMPL
   registerOmplPlanners(r);
 #endif
+  r.add({"rrt_star", "kinodynamic RRT* over goal-biased Monte-Carlo RRT: choose-parent and rewire by propagations that end within connect_tolerance", [] { return makeRrtStarSearch("rrt_star", makeMonteCarloExtenderFactory()); }});
 }
 
 }  // namespace bboe

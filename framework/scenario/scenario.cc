@@ -1,0 +1,158 @@
+// Reading scenario files: dynobench's problem keys, polygon obstacles and goal_tolerance.
+
+#include "framework/scenario/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "framework/core/angles.h"
+#include "framework/core/input_error.h"
+#include "framework/scenario/box_obstacle.h"
+#include "framework/scenario/yaml_field.h"
+#include "framework/world/state_validity_checker.h"
+#include "systems/system_registry.h"
+
+namespace bboe {
+
+bool GoalRegion::contains(const State& x) const {
+  if (System::positionDistance(x, goal) > position_tolerance) return false;
+  return yaw_tolerance < 0.0 || std::abs(angleDifference(x[2], goal[2])) <= yaw_tolerance;
+}
+
+namespace {
+
+Aabb readBounds(const YamlField& environment) {
+  const std::vector<double> min = environment["min"].numbers(2);
+  const std::vector<double> max = environment["max"].numbers(2);
+  if (!(min[0] < max[0] && min[1] < max[1])) environment["max"].fail("must exceed min on both axes");
+  return {min[0], min[1], max[0], max[1]};
+}
+
+Polygon readBox(const YamlField& obstacle) {
+  const std::vector<double> center = obstacle["center"].numbers(2);
+  const std::vector<double> size = obstacle["size"].numbers(2);
+  if (!(size[0] > 0.0 && size[1] > 0.0)) obstacle["size"].fail(fmt::format("{} must be positive", size));
+  return boxPolygon(center[0], center[1], size[0], size[1]);
+}
+
+Polygon readPolygon(const YamlField& obstacle) {
+  const YamlField vertices = obstacle["vertices"];
+  Polygon polygon;
+  for (const YamlField& vertex : vertices.elements()) {
+    const std::vector<double> xy = vertex.numbers(2);
+    polygon.vertices.push_back({xy[0], xy[1]});
+  }
+  if (!isSimplePolygon(polygon)) vertices.fail("not a simple polygon (at least 3 vertices, no self-intersection)");
+  return polygon;
+}
+
+std::vector<Polygon> readObstacles(const YamlField& environment) {
+  std::vector<Polygon> obstacles;
+  const std::optional<YamlField> list = environment.optional("obstacles");
+  if (!list) return obstacles;
+  for (const YamlField& obstacle : list->elements()) {
+    const YamlField type = obstacle["type"];
+    const std::string kind = type.text();
+    if (kind == "box") {
+      obstacles.push_back(readBox(obstacle));
+    } else if (kind == "polygon") {
+      obstacles.push_back(readPolygon(obstacle));
+    } else {
+      type.fail(fmt::format("unknown obstacle type \"{}\" (expected box or polygon)", kind));
+    }
+  }
+  return obstacles;
+}
+
+std::shared_ptr<const System> readSystem(const YamlField& type, const SystemRegistry& systems) {
+  const std::string name = type.text();
+  if (systems.find(name) == nullptr) {
+    std::vector<std::string> known;
+    for (const SystemEntry& entry : systems.entries()) known.push_back(entry.name);
+    type.fail(fmt::format("unknown system \"{}\" (known: {})", name, fmt::join(known, ", ")));
+  }
+  return systems.makeDefault(name);
+}
+
+// Explains why the checker refused x; the checker alone decides validity.
+std::string invalidStateReason(const StateValidityChecker& checker, const State& x) {
+  if (!checker.system().stateInBounds(x)) return "outside the system's state bounds";
+  Footprint footprint;
+  checker.system().footprint(x, footprint);
+  const Aabb& bounds = checker.world().bounds();
+  for (const Polygon& body : footprint.bodies) {
+    const Aabb box = body.boundingBox();
+    if (box.min_x < bounds.min_x || box.min_y < bounds.min_y || box.max_x > bounds.max_x || box.max_y > bounds.max_y)
+      return "the robot leaves the world bounds";
+  }
+  return "the robot collides with an obstacle";
+}
+
+State readState(const YamlField& field, const StateValidityChecker& checker) {
+  const std::vector<double> values = field.numbers(static_cast<std::size_t>(checker.system().stateDim()));
+  const State x = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  ValidityWorkspace workspace;
+  if (!checker.isValid(x, workspace)) field.fail(fmt::format("{}: {}", values, invalidStateReason(checker, x)));
+  return x;
+}
+
+GoalRegion readGoalTolerance(const YamlField& root, State goal) {
+  GoalRegion region{std::move(goal)};
+  const std::optional<YamlField> tolerance = root.optional("goal_tolerance");
+  if (!tolerance) return region;
+  if (const std::optional<YamlField> position = tolerance->optional("position")) {
+    region.position_tolerance = position->number();
+    if (!(region.position_tolerance > 0.0)) position->fail("must be positive");
+  }
+  if (const std::optional<YamlField> yaw = tolerance->optional("yaw")) {
+    region.yaw_tolerance = yaw->number();
+    if (region.yaw_tolerance < 0.0) yaw->fail("must not be negative");
+  }
+  return region;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& source_name, const SystemRegistry& systems) {
+  const YamlField root = YamlField::parseDocument(yaml_text, source_name);
+  const std::optional<YamlField> name = root.optional("name");
+
+  const YamlField environment = root["environment"];
+  World world(readBounds(environment), readObstacles(environment));
+
+  const YamlField robots = root["robots"];
+  const std::vector<YamlField> robot_list = robots.elements();
+  if (robot_list.size() != 1) robots.fail(fmt::format("expected exactly one robot, got {}", robot_list.size()));
+  const YamlField& robot = robot_list.front();
+  std::shared_ptr<const System> system = readSystem(robot["type"], systems);
+
+  const StateValidityChecker checker(*system, world);
+  State start = readState(robot["start"], checker);
+  State goal = readState(robot["goal"], checker);
+  GoalRegion goal_region = readGoalTolerance(root, std::move(goal));
+
+  const std::string scenario_name =
+      name ? name->text() : std::filesystem::path(source_name).stem().string();
+  return Scenario{scenario_name, "", std::move(system), std::move(world), std::move(start), std::move(goal_region)};
+}
+
+Scenario loadScenario(const std::string& path, const SystemRegistry& systems) {
+  Scenario scenario = parseScenario(readFile(path), path, systems);
+  scenario.path = path;
+  return scenario;
+}
+
+}  // namespace bboe

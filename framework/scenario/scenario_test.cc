@@ -1,0 +1,274 @@
+#include "framework/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "framework/core/input_error.h"
+#include "framework/scenario/free_space_grid.h"
+#include "framework/scenario/random_scenario.h"
+#include "systems/system_registry.h"
+
+namespace bboe {
+namespace {
+
+const std::string kSource = BBOE_SOURCE_DIR;
+
+std::string shipped(const std::string& name) { return kSource + "/experiments/scenarios/" + name + ".yaml"; }
+
+double coverage(const World& world) {
+  const Aabb& b = world.bounds();
+  return world.obstacleArea() / ((b.max_x - b.min_x) * (b.max_y - b.min_y));
+}
+
+bool startConnectedToGoal(const Scenario& s) {
+  return freeSpaceOf(s.world, s.system->boundingRadius())
+      .connected({s.start[0], s.start[1]}, {s.goal.goal[0], s.goal.goal[1]});
+}
+
+TEST(ShippedScenarios, DiffDriveBenchmarksMatchTheirDifficulty) {
+  for (const Difficulty& difficulty : difficulties()) {
+    SCOPED_TRACE(difficulty.name);
+    const Scenario s = loadScenario(shipped(difficulty.name), builtinSystems());
+    EXPECT_EQ(s.name, difficulty.name);
+    EXPECT_EQ(s.system->name(), "diff_drive");
+    EXPECT_NEAR(coverage(s.world), difficulty.coverage, 0.03);
+    const double distance = System::positionDistance(s.start, s.goal.goal);
+    EXPECT_GE(distance, kMinStartGoalDistance);
+    EXPECT_LE(distance, kMaxStartGoalDistance);
+    EXPECT_TRUE(startConnectedToGoal(s));
+  }
+}
+
+TEST(ShippedScenarios, UnicycleAndCarWithTrailerAreSolvableForTheirDisc) {
+  for (const std::string name : {"unicycle", "car_with_trailer"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = loadScenario(shipped(name), builtinSystems());
+    EXPECT_EQ(s.system->name(), name);
+    EXPECT_GT(coverage(s.world), 0.05);
+    EXPECT_TRUE(startConnectedToGoal(s));
+  }
+}
+
+TEST(ShippedScenarios, UnicycleStartsAndEndsAtRest) {
+  const Scenario s = loadScenario(shipped("unicycle"), builtinSystems());
+  ASSERT_EQ(s.start.size(), 5);
+  EXPECT_EQ(s.start.tail(2).norm(), 0.0);
+  EXPECT_EQ(s.goal.goal.tail(2).norm(), 0.0);
+}
+
+TEST(Dynobench, EveryProblemFileParses) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(kSource + "/tests/data/dynobench/envs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = loadScenario(entry.path().string(), builtinSystems());
+    // The folder names dynobench's system; the registry resolves it by alias.
+    EXPECT_EQ(builtinSystems().find(entry.path().parent_path().filename().string())->name, s.system->name());
+    EXPECT_FALSE(s.world.obstacles().empty());
+    ++files;
+  }
+  EXPECT_EQ(files, 9);
+}
+
+TEST(Dynobench, BoxesBecomeRectangles) {
+  const Scenario s = loadScenario(kSource + "/tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml", builtinSystems());
+  ASSERT_EQ(s.world.obstacles().size(), 5u);
+  const Aabb box = s.world.obstacles()[0].boundingBox();  // center [4.5, 3], size [0.2, 3.2]
+  EXPECT_NEAR(box.min_x, 4.4, 1e-12);
+  EXPECT_NEAR(box.max_x, 4.6, 1e-12);
+  EXPECT_NEAR(box.min_y, 1.4, 1e-12);
+  EXPECT_NEAR(box.max_y, 4.6, 1e-12);
+  EXPECT_EQ(s.goal.position_tolerance, 0.5);  // the default when goal_tolerance is absent
+  EXPECT_LT(s.goal.yaw_tolerance, 0.0);
+}
+
+void expectSameScenario(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.system->name(), b.system->name());
+  EXPECT_EQ(a.start, b.start);
+  EXPECT_EQ(a.goal.goal, b.goal.goal);
+  EXPECT_EQ(a.goal.position_tolerance, b.goal.position_tolerance);
+  EXPECT_EQ(a.goal.yaw_tolerance, b.goal.yaw_tolerance);
+  ASSERT_EQ(a.world.obstacles().size(), b.world.obstacles().size());
+  for (std::size_t i = 0; i < a.world.obstacles().size(); ++i) {
+    const std::vector<Point2>& va = a.world.obstacles()[i].vertices;
+    const std::vector<Point2>& vb = b.world.obstacles()[i].vertices;
+    ASSERT_EQ(va.size(), vb.size());
+    for (std::size_t k = 0; k < va.size(); ++k) {
+      EXPECT_EQ(va[k].x, vb[k].x);
+      EXPECT_EQ(va[k].y, vb[k].y);
+    }
+  }
+}
+
+TEST(ScenarioYaml, EveryShippedScenarioRoundTrips) {
+  for (const std::string name : {"easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"}) {
+    SCOPED_TRACE(name);
+    const Scenario original = loadScenario(shipped(name), builtinSystems());
+    const Scenario copy = parseScenario(scenarioToYaml(original), "copy.yaml", builtinSystems());
+    expectSameScenario(original, copy);
+  }
+}
+
+TEST(ScenarioYaml, GoalToleranceAndPolygonsRoundTrip) {
+  const std::string text = R"(name: tolerant
+environment:
+  min: [0, 0]
+  max: [10, 10]
+  obstacles:
+    - {type: polygon, vertices: [[6, 6], [8, 6], [7, 8.5]]}
+robots:
+  - type: diff_drive
+    start: [1, 1, 0.1]
+    goal: [9, 2, -3]
+goal_tolerance: {position: 0.25, yaw: 0.3}
+)";
+  const Scenario original = parseScenario(text, "tolerant.yaml", builtinSystems());
+  EXPECT_EQ(original.goal.position_tolerance, 0.25);
+  EXPECT_EQ(original.goal.yaw_tolerance, 0.3);
+  const std::string yaml = scenarioToYaml(original);
+  EXPECT_NE(yaml.find("polygon"), std::string::npos);
+  expectSameScenario(original, parseScenario(yaml, "copy.yaml", builtinSystems()));
+}
+
+TEST(GoalRegion, PositionToleranceAndOptionalYaw) {
+  State goal(3);
+  goal << 5.0, 5.0, 3.0;
+  GoalRegion region{goal, 0.5};
+  State x(3);
+  x << 5.3, 5.3, 0.0;  // 0.42 m away, yaw free
+  EXPECT_TRUE(region.contains(x));
+  x << 5.4, 5.4, 3.0;  // 0.57 m away
+  EXPECT_FALSE(region.contains(x));
+
+  region.yaw_tolerance = 0.2;
+  x << 5.0, 5.0, -3.2;  // 0.08 rad from 3.0 across the wrap-around
+  EXPECT_TRUE(region.contains(x));
+  x << 5.0, 5.0, 2.7;
+  EXPECT_FALSE(region.contains(x));
+}
+
+// A valid scenario that each bad-input case breaks in one place.
+const std::string kValid = R"(name: valid
+environment:
+  min: [0, 0]
+  max: [10, 10]
+  obstacles:
+    - {type: box, center: [5, 5], size: [1, 1]}
+robots:
+  - type: diff_drive
+    start: [1, 1, 0]
+    goal: [9, 9, 0]
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string text = kValid;
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+struct BadInput {
+  std::string description;
+  std::string text;
+  std::string field;
+};
+
+TEST(ScenarioParse, TheValidBaseParses) {
+  const Scenario s = parseScenario(kValid, "valid.yaml", builtinSystems());
+  EXPECT_EQ(s.world.obstacles().size(), 1u);
+}
+
+TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
+  const std::vector<BadInput> cases = {
+      {"unknown system", replaced("diff_drive", "hovercraft"), "robots[0].type"},
+      {"short state", replaced("start: [1, 1, 0]", "start: [1, 1]"), "robots[0].start"},
+      {"long state", replaced("goal: [9, 9, 0]", "goal: [9, 9, 0, 0]"), "robots[0].goal"},
+      {"self-intersecting polygon",
+       replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: polygon, vertices: [[4, 4], [6, 6], [6, 4], [4, 6]]}"),
+       "environment.obstacles[0].vertices"},
+      {"two-vertex polygon",
+       replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: polygon, vertices: [[4, 4], [6, 6]]}"),
+       "environment.obstacles[0].vertices"},
+      {"start outside the bounds", replaced("start: [1, 1, 0]", "start: [-1, 1, 0]"), "robots[0].start"},
+      {"start touching the bounds", replaced("start: [1, 1, 0]", "start: [0.1, 1, 0]"), "robots[0].start"},
+      {"goal in collision", replaced("goal: [9, 9, 0]", "goal: [5.2, 5, 0]"), "robots[0].goal"},
+      {"NaN", replaced("start: [1, 1, 0]", "start: [1, .nan, 0]"), "robots[0].start[1]"},
+      {"infinity", replaced("size: [1, 1]", "size: [.inf, 1]"), "environment.obstacles[0].size[0]"},
+      {"negative size", replaced("size: [1, 1]", "size: [1, -1]"), "environment.obstacles[0].size"},
+      {"zero size", replaced("size: [1, 1]", "size: [0, 1]"), "environment.obstacles[0].size"},
+      {"not a number", replaced("start: [1, 1, 0]", "start: [one, 1, 0]"), "robots[0].start[0]"},
+      {"missing environment", replaced("environment:\n  min: [0, 0]", "world:\n  min: [0, 0]"), "environment"},
+      {"missing bounds", replaced("  min: [0, 0]\n", ""), "environment.min"},
+      {"missing goal", replaced("    goal: [9, 9, 0]\n", ""), "robots[0].goal"},
+      {"missing obstacle size", replaced(", size: [1, 1]", ""), "environment.obstacles[0].size"},
+      {"obstacles not a list", replaced("  obstacles:\n    - {type: box, center: [5, 5], size: [1, 1]}", "  obstacles: 3"),
+       "environment.obstacles"},
+      {"robots not a list", replaced("robots:\n  - type: diff_drive\n    start: [1, 1, 0]\n    goal: [9, 9, 0]\n",
+                                     "robots: {type: diff_drive}\n"),
+       "robots"},
+      {"state not a list", replaced("start: [1, 1, 0]", "start: 1"), "robots[0].start"},
+      {"unknown obstacle type", replaced("type: box", "type: sphere"), "environment.obstacles[0].type"},
+      {"empty bounds", replaced("max: [10, 10]", "max: [10, 0]"), "environment.max"},
+      {"two robots", kValid + "  - type: diff_drive\n    start: [1, 1, 0]\n    goal: [9, 9, 0]\n", "robots"},
+      {"non-positive tolerance", kValid + "goal_tolerance: {position: 0}\n", "goal_tolerance.position"},
+      {"negative yaw tolerance", kValid + "goal_tolerance: {yaw: -0.1}\n", "goal_tolerance.yaw"},
+      {"document not a map", "- 1\n- 2\n", ""},
+  };
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.description);
+    try {
+      parseScenario(c.text, "bad.yaml", builtinSystems());
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "bad.yaml");
+      EXPECT_EQ(e.field(), c.field);
+      EXPECT_NE(std::string(e.what()).find("bad.yaml: " + c.field), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ScenarioParse, StateOutsideTheSystemsBoundsIsRefused) {
+  const std::string text = R"(environment: {min: [0, 0], max: [10, 10]}
+robots: [{type: unicycle, start: [1, 1, 0, 2, 0], goal: [9, 9, 0, 0, 0]}]
+)";
+  try {
+    parseScenario(text, "fast.yaml", builtinSystems());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "robots[0].start");
+    EXPECT_NE(std::string(e.what()).find("state bounds"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioParse, SyntaxErrorsNameTheLine) {
+  try {
+    parseScenario("name: x\nenvironment: {min: [0, 0]\nrobots: []\n", "broken.yaml", builtinSystems());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "broken.yaml");
+    EXPECT_EQ(e.field().rfind("line ", 0), 0u) << e.field();
+  }
+}
+
+TEST(ScenarioParse, NameDefaultsToTheFileStem) {
+  const std::string text = replaced("name: valid\n", "");
+  EXPECT_EQ(parseScenario(text, "dir/stem.yaml", builtinSystems()).name, "stem");
+}
+
+TEST(ScenarioLoad, MissingFileNamesThePath) {
+  try {
+    loadScenario("/nonexistent/scenario.yaml", builtinSystems());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent/scenario.yaml");
+  }
+}
+
+}  // namespace
+}  // namespace bboe

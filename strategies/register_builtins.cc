@@ -43,4 +43,13 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add({"rrt_star", "kinodynamic RRT* over goal-biased Monte-Carlo RRT: choose-parent and rewire by propagations that end within connect_tolerance", [] { return makeRrtStarSearch("rrt_star", makeMonteCarloExtenderFactory()); }});
 }
 
+const PlannerRegistry& builtinPlanners() {
+  static const PlannerRegistry registry = [] {
+    PlannerRegistry r;
+    registerBuiltinPlanners(r);
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace bboe

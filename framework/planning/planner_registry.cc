@@ -19,13 +19,4 @@ std::unique_ptr<Planner> PlannerRegistry::make(const std::string& name) const {
   throw InputError("--planner", name, "unknown planner (known: " + known + ")");
 }
 
-const PlannerRegistry& builtinPlanners() {
-  static const PlannerRegistry registry = [] {
-    PlannerRegistry r;
-    registerBuiltinPlanners(r);
-    return r;
-  }();
-  return registry;
-}
-
 }  // namespace bboe

@@ -30,7 +30,7 @@ class PlannerRegistry {
   std::vector<PlannerEntry> planners_;
 };
 
-// Every built-in planner (defined in strategies/register_builtins.cc).
+// Every built-in planner; both are defined in strategies/register_builtins.cc.
 void registerBuiltinPlanners(PlannerRegistry& registry);
 const PlannerRegistry& builtinPlanners();
 

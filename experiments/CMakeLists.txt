@@ -1,1 +1,21 @@
-add_library(bboe_experiments INTERFACE)  # placeholder until the experiments land (issue 6)
+# Experiments: manifests, parallel sweeps into an OMPL-schema SQLite database, OMPL log export
+# and the report (experiments/report/report.py, run with the system Python).
+add_library(bboe_experiments STATIC
+  manifest.cc
+  trial_plan.cc
+  trial_runner.cc
+  sqlite_handle.cc
+  results_db.cc
+  sweep_progress.cc
+  sweep.cc
+  ompl_log_export.cc
+  report_runner.cc
+)
+target_link_libraries(bboe_experiments PUBLIC bboe_strategies bboe_planning bboe_scenario bboe_validation bboe_solution bboe_bundle
+                                              yaml-cpp SQLite::SQLite3 TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+# The report is run from the source tree, where its sibling modules and the manifests live.
+target_compile_definitions(bboe_experiments PRIVATE BBOE_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/report.py")
+
+bboe_add_gtest(bboe_experiments_test
+  SOURCES manifest_test.cc trial_plan_test.cc
+  LIBS bboe_experiments)

@@ -6,5 +6,7 @@ add_library(bboe_cli STATIC
   cli_validate.cc
   cli_bundle.cc
   cli_plan.cc
+  cli_smooth.cc
+  cli_experiments.cc
 )
 target_link_libraries(bboe_cli PUBLIC bboe_framework bboe_systems bboe_strategies bboe_experiments CLI11::CLI11 fmt::fmt TBB::tbb)

@@ -36,6 +36,8 @@ int runCli(int argc, char** argv) {
   addValidateCommand(app, ctx);
   addBundleCommands(app, ctx);
   addPlanCommand(app, ctx);
+  addSmoothCommand(app, ctx);
+  addExperimentCommands(app, ctx);
 
   std::unique_ptr<tbb::global_control> thread_limit;
   app.parse_complete_callback([&] {

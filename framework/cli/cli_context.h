@@ -25,6 +25,8 @@ void addScenarioCommands(CLI::App& app, CliContext& ctx);
 void addValidateCommand(CLI::App& app, CliContext& ctx);
 void addBundleCommands(CLI::App& app, CliContext& ctx);
 void addPlanCommand(CLI::App& app, CliContext& ctx);
+void addSmoothCommand(CLI::App& app, CliContext& ctx);
+void addExperimentCommands(CLI::App& app, CliContext& ctx);
 
 // Parses argv and runs the chosen subcommand; returns the process exit code.
 int runCli(int argc, char** argv);

@@ -1,0 +1,258 @@
+#include "experiments/manifest.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "framework/bundle/checksum.h"
+#include "framework/core/input_error.h"
+#include "framework/planning/planner_registry.h"
+#include "framework/scenario/random_scenario.h"
+#include "framework/scenario/yaml_field.h"
+
+namespace bboe {
+namespace {
+
+// A YAML node with its key path, so that every check can name where it failed.
+struct Node {
+  YAML::Node yaml;
+  std::string source;
+  std::string path;
+
+  YamlField field() const { return YamlField(yaml, source, path); }
+  [[noreturn]] void fail(const std::string& message) const { field().fail(message); }
+  Node child(const std::string& key) const {
+    const YAML::Node& map = yaml;  // const: looking a key up must not insert it
+    return {map[key], source, path.empty() ? key : path + "." + key};
+  }
+  Node element(std::size_t i) const { return {yaml[i], source, fmt::format("{}[{}]", path, i)}; }
+  bool present() const { return yaml && !yaml.IsNull(); }
+};
+
+void expectOnlyKeys(const Node& map, const std::set<std::string>& allowed) {
+  if (!map.yaml.IsMap()) map.fail("expected a map of key: value");
+  for (const auto& entry : map.yaml) {
+    const std::string key = entry.first.as<std::string>();
+    if (allowed.count(key) == 0) {
+      std::string known;
+      for (const std::string& k : allowed) known += (known.empty() ? "" : ", ") + k;
+      map.child(key).fail("unknown key (known: " + known + ")");
+    }
+  }
+}
+
+Node required(const Node& map, const std::string& key) {
+  Node child = map.child(key);
+  // A missing key has no position of its own: report it at its map's.
+  if (!child.present()) YamlField(map.yaml, map.source, child.path).fail("required key is missing");
+  return child;
+}
+
+std::uint64_t integer(const Node& node, std::uint64_t min) {
+  const double value = node.field().number();
+  if (value != std::floor(value) || value < static_cast<double>(min) || value > 9.007199254740992e15) {
+    node.fail(fmt::format("expected a whole number >= {}", min));
+  }
+  return static_cast<std::uint64_t>(value);
+}
+
+std::vector<Node> elements(const Node& list) {
+  if (!list.yaml.IsSequence()) list.fail("expected a list");
+  if (list.yaml.size() == 0) list.fail("the list is empty");
+  std::vector<Node> out;
+  for (std::size_t i = 0; i < list.yaml.size(); ++i) out.push_back(list.element(i));
+  return out;
+}
+
+// {difficulty, count, seed}: `count` worlds, world i generated from seed + i, so that growing
+// `count` keeps the worlds already run.
+void addRandomFamily(const Node& spec, std::vector<ManifestScenario>& out) {
+  expectOnlyKeys(spec, {"difficulty", "count", "seed"});
+  const Node difficulty_node = required(spec, "difficulty");
+  const std::string difficulty = difficulty_node.field().text();
+  try {
+    difficultyByName(difficulty);
+  } catch (const InputError& e) {
+    difficulty_node.fail(fmt::format("unknown difficulty '{}'", difficulty));
+  }
+  const std::uint64_t count = integer(required(spec, "count"), 1);
+  const std::uint64_t seed = integer(required(spec, "seed"), 0);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    out.push_back({fmt::format("random_{}_s{}_{:02}", difficulty, seed, i), "", difficulty, seed + i});
+  }
+}
+
+void addScenario(const Node& item, const std::filesystem::path& base_dir, std::vector<ManifestScenario>& out) {
+  if (item.yaml.IsMap()) {
+    expectOnlyKeys(item, {"random"});
+    return addRandomFamily(required(item, "random"), out);
+  }
+  const std::filesystem::path relative = item.field().text();
+  const std::filesystem::path path = (base_dir / relative).lexically_normal();
+  if (!std::filesystem::is_regular_file(path)) item.fail("no such scenario file: " + path.string());
+  out.push_back({path.stem().string(), path.string(), "", 0});
+}
+
+std::vector<ManifestScenario> parseScenarios(const Node& node, const std::filesystem::path& base_dir) {
+  std::vector<ManifestScenario> scenarios;
+  if (node.yaml.IsMap()) {
+    addScenario(node, base_dir, scenarios);
+  } else {
+    for (const Node& item : elements(node)) addScenario(item, base_dir, scenarios);
+  }
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (!labels.insert(scenarios[i].label).second) {
+      node.fail(fmt::format("scenario '{}' appears twice", scenarios[i].label));
+    }
+  }
+  return scenarios;
+}
+
+// ParamSet names the parameter but not where it sits in the manifest; keep its message only.
+std::string messageOf(const InputError& e) {
+  const std::size_t prefix = e.file().size() + 2 + (e.field().empty() ? 0 : e.field().size() + 2);
+  const std::string what = e.what();
+  return what.size() > prefix ? what.substr(prefix) : what;
+}
+
+struct ParamAxis {
+  std::string key;
+  std::vector<Node> values;
+};
+
+std::vector<ParamAxis> paramAxes(const Node& params) {
+  std::vector<ParamAxis> axes;
+  if (!params.present()) return axes;
+  if (!params.yaml.IsMap()) params.fail("expected a map of parameter: value or [values]");
+  for (const auto& entry : params.yaml) {
+    const std::string key = entry.first.as<std::string>();
+    const Node value = params.child(key);
+    if (value.yaml.IsSequence()) {
+      if (value.yaml.size() == 0) value.fail("an empty list of values makes an empty grid");
+      axes.push_back({key, elements(value)});
+    } else {
+      axes.push_back({key, {value}});
+    }
+  }
+  return axes;
+}
+
+PlannerConfig makeConfig(const std::string& planner, const std::vector<ParamAxis>& axes, const std::vector<std::size_t>& pick) {
+  const std::unique_ptr<Planner> instance = builtinPlanners().make(planner);
+  PlannerConfig config{planner, nlohmann::json::object(), planner};
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const Node& value = axes[a].values[pick[a]];
+    if (!value.yaml.IsScalar()) value.fail("expected a number or a boolean");
+    try {
+      instance->params().set(axes[a].key, value.yaml.Scalar(), value.source);
+    } catch (const InputError& e) {
+      value.fail(messageOf(e));
+    }
+    config.params[axes[a].key] = instance->params().values()[axes[a].key];
+  }
+  if (!config.params.empty()) {
+    std::string list;
+    for (const auto& [key, value] : config.params.items()) list += fmt::format("{}{}={}", list.empty() ? "" : ",", key, value.dump());
+    config.label = planner + "[" + list + "]";
+  }
+  return config;
+}
+
+void addPlannerGrid(const Node& entry, std::vector<PlannerConfig>& out) {
+  expectOnlyKeys(entry, {"name", "params"});
+  const Node name_node = required(entry, "name");
+  const std::string name = name_node.field().text();
+  if (!builtinPlanners().find(name)) {
+    std::string known;
+    for (const PlannerEntry& e : builtinPlanners().planners()) known += (known.empty() ? "" : ", ") + e.name;
+    name_node.fail(fmt::format("unknown planner '{}' (known: {})", name, known));
+  }
+  const std::vector<ParamAxis> axes = paramAxes(entry.child("params"));
+  // Odometer over the axes: the last parameter varies fastest.
+  std::vector<std::size_t> pick(axes.size(), 0);
+  for (;;) {
+    out.push_back(makeConfig(name, axes, pick));
+    std::size_t a = axes.size();
+    while (a > 0 && ++pick[a - 1] == axes[a - 1].values.size()) pick[--a] = 0;
+    if (a == 0) break;
+  }
+}
+
+std::vector<PlannerConfig> parsePlanners(const Node& node) {
+  std::vector<PlannerConfig> configs;
+  for (const Node& entry : elements(node)) {
+    const std::size_t before = configs.size();
+    addPlannerGrid(entry, configs);
+    for (std::size_t i = before; i < configs.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (configs[j].label == configs[i].label) entry.fail(fmt::format("configuration '{}' appears twice", configs[i].label));
+      }
+    }
+  }
+  return configs;
+}
+
+}  // namespace
+
+nlohmann::json Manifest::canonical() const {
+  nlohmann::json scenario_list = nlohmann::json::array();
+  for (const ManifestScenario& s : scenarios) {
+    scenario_list.push_back(s.isRandom() ? nlohmann::json{{"label", s.label}, {"difficulty", s.random_difficulty}, {"seed", s.random_seed}}
+                                         : nlohmann::json{{"label", s.label}, {"path", s.path}});
+  }
+  nlohmann::json planner_list = nlohmann::json::array();
+  for (const PlannerConfig& p : planners) planner_list.push_back({{"planner", p.planner}, {"params", p.params}, {"label", p.label}});
+  return {{"name", name},           {"scenarios", scenario_list}, {"planners", planner_list},
+          {"trials", trials},       {"time_limit_s", time_limit_s}, {"max_iterations", max_iterations},
+          {"seed", seed}};
+}
+
+std::uint64_t Manifest::hash() const {
+  const std::string text = canonical().dump();
+  // Any good 64-bit hash of bytes does; the bundle checksum is the one the project already has.
+  return bundleChecksum(text.data(), text.size());
+}
+
+Manifest parseManifest(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
+  YAML::Node document;
+  try {
+    document = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, fmt::format("line {}, column {}", e.mark.line + 1, e.mark.column + 1), "YAML syntax error: " + e.msg);
+  }
+  const Node root{document, source, ""};
+  expectOnlyKeys(root, {"name", "scenarios", "planners", "trials", "time_limit_s", "max_iterations", "seed", "smooth"});
+
+  Manifest m;
+  m.source = source;
+  m.name = required(root, "name").field().text();
+  m.scenarios = parseScenarios(required(root, "scenarios"), base_dir);
+  m.planners = parsePlanners(required(root, "planners"));
+  m.trials = static_cast<int>(integer(required(root, "trials"), 1));
+  const Node time_limit = required(root, "time_limit_s");
+  m.time_limit_s = time_limit.field().number();
+  if (m.time_limit_s <= 0.0) time_limit.fail("must be positive");
+  if (const Node n = root.child("max_iterations"); n.present()) m.max_iterations = integer(n, 1);
+  m.seed = integer(required(root, "seed"), 0);
+  if (const Node smooth = root.child("smooth"); smooth.present()) {
+    const std::string text = smooth.field().text();
+    if (text != "true" && text != "false") smooth.fail("expected true or false");
+    if (text == "true") smooth.fail("path smoothing is reserved for a later version; use false");
+  }
+  return m;
+}
+
+Manifest loadManifest(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the manifest");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseManifest(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace bboe

@@ -1,0 +1,58 @@
+#pragma once
+// Experiment manifests (experiments/*.yaml): which scenarios, which planner configurations, how
+// many trials, what budget. A planner parameter given as a list is swept; several lists make a
+// grid, so one manifest entry can stand for many planner configurations.
+
+#include <cstdint>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bboe {
+
+// One scenario of a manifest: a file, or one member of a randomized family.
+struct ManifestScenario {
+  std::string label;  // unique within the manifest: the file's stem, or "random_<difficulty>_s<seed>_<i>"
+  std::string path;   // absolute or relative to the working directory; empty for random ones
+  std::string random_difficulty;
+  std::uint64_t random_seed = 0;
+
+  bool isRandom() const { return path.empty(); }
+};
+
+// One planner configuration: a planner name and one value for each parameter it sets.
+struct PlannerConfig {
+  std::string planner;
+  nlohmann::json params = nlohmann::json::object();  // key -> value, as the planner parsed it
+  std::string label;  // "bboe" or "bboe[N=500,k_bias=0.85]": unique within the manifest
+};
+
+struct Manifest {
+  std::string name;
+  std::string source;  // the file it came from
+  std::vector<ManifestScenario> scenarios;
+  std::vector<PlannerConfig> planners;
+  int trials = 1;
+  double time_limit_s = 1.0;
+  // An iteration budget as well as the time budget: with it, a run that stops on iterations is
+  // reproducible bit for bit on any machine (tests use it).
+  std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t seed = 1;
+
+  // Everything that determines the results, in a canonical form: equal manifests (whatever
+  // their comments or key order) give equal text, and its hash identifies a results folder.
+  nlohmann::json canonical() const;
+  std::uint64_t hash() const;
+  std::size_t trialCount() const { return scenarios.size() * planners.size() * static_cast<std::size_t>(trials); }
+};
+
+// Parses and checks a manifest; scenario paths are resolved against the manifest's folder.
+// Every problem (a missing or unknown key, a wrong type, an unknown planner or parameter, a
+// value out of range, an empty list, duplicate scenarios or configurations) throws
+// InputError(file, key) with the key spelled as a path, e.g. "planners[1].params.k_bias".
+Manifest loadManifest(const std::string& path);
+Manifest parseManifest(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
+
+}  // namespace bboe

@@ -1,0 +1,48 @@
+#pragma once
+// DIR/results.db: one sweep's results in OMPL's benchmark database schema (tables experiments,
+// plannerConfigs, enums, runs, progress; one experiment per scenario), so that Planner Arena
+// and ompl_benchmark_statistics.py users can open it, with our columns added to `runs` and a
+// table `bboe_sweep` recording which manifest the folder belongs to.
+//
+// Every finished trial is one transaction (WAL journal), so a sweep killed at any moment
+// leaves only whole trials behind; `runs.run_key` is UNIQUE, so none can be stored twice.
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+
+#include "experiments/manifest.h"
+#include "experiments/sqlite_handle.h"
+#include "experiments/trial_runner.h"
+
+namespace bboe {
+
+class ResultsDatabase {
+ public:
+  // Opens (creating when needed) DIR/results.db.
+  explicit ResultsDatabase(const std::string& dir);
+
+  // A new database records the manifest, its experiments and planner configurations; an
+  // existing one must hold the same manifest (by hash), else InputError(db, "manifest").
+  void bindManifest(const Manifest& manifest);
+
+  std::set<std::string> finishedKeys();
+  std::size_t solvedCount();
+  // `solution_file` is relative to DIR; empty when the trial has no solution.
+  void record(const TrialOutcome& outcome, const std::string& solution_file);
+  void addTotalTime(double seconds);
+
+  const std::string& path() const { return connection_.path(); }
+
+ private:
+  void createSchema();
+  void insertSetup(const Manifest& manifest);
+  std::map<std::string, std::int64_t> idsByName(const std::string& table);
+
+  SqliteConnection connection_;
+  std::map<std::size_t, std::int64_t> experiment_ids_;  // by scenario index
+  std::map<std::size_t, std::int64_t> config_ids_;      // by configuration index
+};
+
+}  // namespace bboe

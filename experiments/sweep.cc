@@ -1,0 +1,68 @@
+#include "experiments/sweep.h"
+
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+
+#include "experiments/results_db.h"
+#include "experiments/sweep_progress.h"
+#include "experiments/trial_plan.h"
+#include "experiments/trial_runner.h"
+#include "framework/scenario/random_scenario.h"
+#include "framework/scenario/scenario.h"
+
+namespace bboe {
+namespace {
+
+// Loaded up front, so a bad scenario stops the sweep before any trial runs.
+std::vector<Scenario> loadScenarios(const Manifest& manifest, const SystemRegistry& systems) {
+  std::vector<Scenario> scenarios;
+  for (const ManifestScenario& s : manifest.scenarios) {
+    scenarios.push_back(s.isRandom() ? generateRandomScenario(s.random_difficulty, s.random_seed, systems) : loadScenario(s.path, systems));
+    scenarios.back().name = s.label;
+  }
+  return scenarios;
+}
+
+}  // namespace
+
+SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, const SystemRegistry& systems, std::FILE* progress_out) {
+  const std::vector<Scenario> scenarios = loadScenarios(manifest, systems);
+  ResultsDatabase db(out_dir);
+  db.bindManifest(manifest);
+  const std::filesystem::path solutions_dir = std::filesystem::path(out_dir) / "solutions";
+  std::filesystem::create_directories(solutions_dir);
+
+  const std::set<std::string> finished = db.finishedKeys();
+  std::vector<TrialSpec> pending;
+  for (TrialSpec& spec : enumerateTrials(manifest)) {
+    if (finished.count(spec.key) == 0) pending.push_back(std::move(spec));
+  }
+
+  SweepProgress progress(progress_out, manifest.trialCount(), finished.size(), db.solvedCount());
+  std::mutex record_mutex;  // one writer on the connection, one transaction at a time
+  const auto start = std::chrono::steady_clock::now();
+  // One trial per task: trials take seconds, so scheduling costs nothing and the threads stay busy.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const TrialSpec& spec = pending[i];
+      const TrialOutcome outcome = runTrial(scenarios[spec.scenario_index], manifest.planners[spec.config_index], spec, manifest);
+      std::string solution_file;
+      if (outcome.solution.solved) {
+        // Written (atomically) before the run is committed: a committed run always has its file.
+        solution_file = "solutions/" + trialFileStem(spec.key) + ".json";
+        saveSolution(outcome.solution, (std::filesystem::path(out_dir) / solution_file).string());
+      }
+      const std::lock_guard<std::mutex> lock(record_mutex);
+      db.record(outcome, solution_file);
+      progress.trialFinished(outcome);
+    }
+  }, tbb::simple_partitioner());
+  db.addTotalTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  progress.finish();
+  return {manifest.trialCount(), pending.size(), db.solvedCount()};
+}
+
+}  // namespace bboe

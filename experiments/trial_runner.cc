@@ -1,0 +1,43 @@
+#include "experiments/trial_runner.h"
+
+#include <chrono>
+#include <exception>
+
+#include "framework/planning/planner_registry.h"
+#include "framework/validation/validator.h"
+
+namespace bboe {
+
+TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, const TrialSpec& spec, const Manifest& manifest) {
+  TrialOutcome outcome;
+  outcome.spec = spec;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
+    for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
+    PlanningProblem problem;
+    problem.scenario = &scenario;
+    problem.seed = spec.seed;
+    PlanResult result = planner->solve(problem, Termination(manifest.time_limit_s, manifest.max_iterations));
+    outcome.statistics = std::move(result.statistics);
+    outcome.solution = std::move(result.solution);
+    if (!outcome.solution.solved) {
+      outcome.status = RunStatus::kTimeout;
+      outcome.verdict = "not solved within the budget";
+    } else {
+      const ValidationReport report = validateSolution(scenario, outcome.solution);
+      outcome.solution.statistics["validated"] = report.valid;
+      outcome.solved = report.valid;
+      outcome.status = report.valid ? RunStatus::kExactSolution : RunStatus::kInvalidSolution;
+      outcome.verdict = report.verdict;
+    }
+  } catch (const std::exception& e) {
+    // One failing trial must not take a long sweep down; it is recorded as a crash.
+    outcome.status = RunStatus::kCrash;
+    outcome.verdict = std::string("planner threw: ") + e.what();
+  }
+  outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace bboe

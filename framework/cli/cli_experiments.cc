@@ -1,0 +1,56 @@
+// `bboe sweep`, `bboe export` and `bboe report`: the experiment workflow of issue 6.
+#include <fmt/core.h>
+
+#include <cstdio>
+
+#include "experiments/manifest.h"
+#include "experiments/ompl_log_export.h"
+#include "experiments/report_runner.h"
+#include "experiments/sweep.h"
+#include "framework/cli/cli_context.h"
+
+namespace bboe {
+namespace {
+
+struct ExperimentArguments {
+  std::string manifest;
+  std::string results_dir;
+  std::string out;
+  std::string ompl_log;
+};
+
+int runSweepCommand(const ExperimentArguments& args, const CliContext& ctx) {
+  const Manifest manifest = loadManifest(args.manifest);
+  const SweepSummary summary = runSweep(manifest, args.out, *ctx.systems, stdout);
+  fmt::print("{}: {} trials ({} run now), {} solved; results in {}/results.db\n", manifest.name, summary.total, summary.ran,
+             summary.solved, args.out);
+  return 0;
+}
+
+int runExportCommand(const ExperimentArguments& args) {
+  for (const std::string& file : exportOmplLogs(args.results_dir, args.ompl_log)) fmt::print("wrote {}\n", file);
+  return 0;
+}
+
+}  // namespace
+
+void addExperimentCommands(CLI::App& app, CliContext& ctx) {
+  auto args = std::make_shared<ExperimentArguments>();
+
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a manifest's trials in parallel into DIR/results.db (resumes an interrupted sweep)");
+  sweep->add_option("manifest", args->manifest, "Experiment manifest YAML (experiments/*.yaml)")->required();
+  sweep->add_option("--out", args->out, "Results folder")->required();
+  sweep->callback(guarded(ctx, [args, &ctx] { return runSweepCommand(*args, ctx); }));
+
+  CLI::App* exporter = app.add_subcommand("export", "Write a sweep's results as OMPL benchmark logs");
+  exporter->add_option("dir", args->results_dir, "Results folder of `bboe sweep`")->required();
+  exporter->add_option("--ompl-log", args->ompl_log, "Log file (one per scenario when there are several)")->required();
+  exporter->callback(guarded(ctx, [args] { return runExportCommand(*args); }));
+
+  CLI::App* report = app.add_subcommand("report", "Figures, tables and the paper-claims check of a sweep (matplotlib)");
+  report->add_option("dir", args->results_dir, "Results folder of `bboe sweep`")->required();
+  report->add_option("--out", args->out, "Folder for the figures, tables and summary")->required();
+  report->callback(guarded(ctx, [args] { return runReport(args->results_dir, args->out); }));
+}
+
+}  // namespace bboe

@@ -1,0 +1,201 @@
+// `bboe sweep`, `bboe export` and `bboe report` end to end, through the built executable.
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sqlite3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "tests/child_process.h"
+
+namespace bboe::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kWork = fs::path(BBOE_BINARY_DIR) / "sweep_end_to_end";
+const std::string kScenarios = std::string(BBOE_SOURCE_DIR) + "/experiments/scenarios/";
+
+// Tiny and reproducible: the iteration budget, not the generous time limit, ends unsolved runs.
+std::string tinyManifest(const std::string& name, int trials) {
+  return fmt::format(
+      "name: {}\n"
+      "scenarios: [{}easy.yaml, {}unicycle.yaml]\n"
+      "planners:\n"
+      "  - {{name: bboe, params: {{k_bias: [0.75, 0.85]}}}}\n"
+      "  - {{name: bboe_uni, params: {{k_bias: 0.85}}}}\n"
+      "  - {{name: rrt}}\n"
+      "trials: {}\n"
+      "time_limit_s: 30\n"
+      "max_iterations: 300\n"
+      "seed: 3\n",
+      name, kScenarios, kScenarios, trials);
+}
+
+fs::path writeManifest(const std::string& name, const std::string& text) {
+  fs::create_directories(kWork);
+  const fs::path path = kWork / (name + ".yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+int bboe(const std::vector<std::string>& args, const std::string& log = (kWork / "bboe.log").string()) {
+  std::vector<std::string> argv = {BBOE_EXECUTABLE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return runToCompletion(argv, log);
+}
+
+// Rows of a query as text, one string per row.
+std::vector<std::string> query(const fs::path& db_path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  std::vector<std::string> rows;
+  while (stmt && sqlite3_step(stmt) == SQLITE_ROW) {
+    std::string row;
+    for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
+      const unsigned char* text = sqlite3_column_text(stmt, c);
+      row += (c ? "|" : "") + std::string(text ? reinterpret_cast<const char*>(text) : "NULL");
+    }
+    rows.push_back(row);
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return rows;
+}
+
+long count(const fs::path& db, const std::string& sql) { return std::stol(query(db, sql).at(0)); }
+
+// Committed runs of a sweep that may not have created its database yet; 0 until it has.
+long committedRuns(const fs::path& db_path) {
+  sqlite3* db = nullptr;
+  long runs = 0;
+  if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM runs", -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW) {
+      runs = sqlite3_column_int64(stmt, 0);
+    }
+    sqlite3_finalize(stmt);
+  }
+  sqlite3_close(db);
+  return runs;
+}
+
+class SweepEndToEnd : public ::testing::Test {
+ protected:
+  // One tiny sweep on two threads, shared by the tests that only read it.
+  static void SetUpTestSuite() {
+    // The default bundles are generated once into the build tree, not the user's cache.
+    setenv("BBOE_CACHE_DIR", (fs::path(BBOE_BINARY_DIR) / "test-bundle-cache").c_str(), 1);
+    fs::remove_all(kWork);
+    manifest_ = writeManifest("tiny", tinyManifest("tiny", 2)).string();
+    ASSERT_EQ(bboe({"--threads", "2", "sweep", manifest_, "--out", (kWork / "two_threads").string()}), 0);
+  }
+  static fs::path db() { return kWork / "two_threads" / "results.db"; }
+  static inline std::string manifest_;
+  static constexpr int kTrials = 2 * 4 * 2;  // scenarios x configurations x trials
+};
+
+TEST_F(SweepEndToEnd, DatabaseHasOmplSchemaAndOneRowPerTrial) {
+  const std::vector<std::string> tables = query(db(), "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name");
+  for (const char* table : {"experiments", "plannerConfigs", "runs", "enums", "progress"}) {
+    EXPECT_NE(std::find(tables.begin(), tables.end(), table), tables.end()) << table;
+  }
+  std::set<std::string> columns;
+  for (const std::string& row : query(db(), "SELECT name FROM pragma_table_info('runs')")) columns.insert(row);
+  for (const char* column : {"experimentid", "plannerid", "time", "solved", "status", "solution_length", "graph_states", "cost",
+                             "iterations", "propagation_attempts", "time_nearest_neighbour", "time_selection", "time_propagation",
+                             "time_collision", "validated", "run_key"}) {
+    EXPECT_EQ(columns.count(column), 1u) << column;
+  }
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM experiments"), 2);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM plannerConfigs"), 4);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);
+  EXPECT_EQ(count(db(), "SELECT COUNT(DISTINCT run_key) FROM runs"), kTrials);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM enums WHERE name = 'status'"), 11);
+  // Every solved run was validated and kept its solution file.
+  EXPECT_GT(count(db(), "SELECT COUNT(*) FROM runs WHERE solved = 1"), 0);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs WHERE solved = 1 AND validated IS NOT 1"), 0);
+  for (const std::string& file : query(db(), "SELECT solution_file FROM runs WHERE solved = 1")) {
+    EXPECT_TRUE(fs::is_regular_file(kWork / "two_threads" / file)) << file;
+  }
+}
+
+TEST_F(SweepEndToEnd, ResultsDoNotDependOnThreadCount) {
+  const fs::path one = kWork / "one_thread";
+  ASSERT_EQ(bboe({"--threads", "1", "sweep", manifest_, "--out", one.string()}), 0);
+  const std::string everything_but_times =
+      "SELECT run_key, seed, solved, status, cost, solution_segments, graph_states, iterations, propagation_attempts, "
+      "collision_checks, validated, verdict FROM runs ORDER BY run_key";
+  EXPECT_EQ(query(one / "results.db", everything_but_times), query(db(), everything_but_times));
+}
+
+TEST_F(SweepEndToEnd, RerunningAFinishedSweepRunsNothing) {
+  ASSERT_EQ(bboe({"sweep", manifest_, "--out", (kWork / "two_threads").string()}), 0);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);
+}
+
+TEST_F(SweepEndToEnd, ADifferentManifestIsRefused) {
+  const fs::path other = writeManifest("other", tinyManifest("other", 3));
+  EXPECT_EQ(bboe({"sweep", other.string(), "--out", (kWork / "two_threads").string()}), 2);
+  EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);
+}
+
+TEST_F(SweepEndToEnd, AMalformedManifestExitsWithTwo) {
+  const fs::path bad = writeManifest("bad", "name: bad\nscenarios: []\n");
+  EXPECT_EQ(bboe({"sweep", bad.string(), "--out", (kWork / "bad").string()}), 2);
+}
+
+TEST_F(SweepEndToEnd, KilledSweepResumesWithExactlyTheManifestsTrials) {
+  const fs::path out = kWork / "killed";
+  const fs::path manifest = writeManifest("long", tinyManifest("long", 4));
+  const int total = 2 * 4 * 4;
+  {
+    ChildProcess sweep({BBOE_EXECUTABLE, "--threads", "1", "sweep", manifest.string(), "--out", out.string()},
+                       (kWork / "killed.log").string());
+    // Kill it once some, but not all, trials are committed.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (committedRuns(out / "results.db") < 3) {
+      ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "the sweep committed nothing; see killed.log";
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    sweep.kill(SIGKILL);
+    EXPECT_EQ(sweep.wait(), -SIGKILL);
+  }
+  const long before = count(out / "results.db", "SELECT COUNT(*) FROM runs");
+  ASSERT_LT(before, total) << "the sweep finished before it could be killed; make it longer";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), total);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(DISTINCT run_key) FROM runs"), total);
+}
+
+TEST_F(SweepEndToEnd, ExportWritesOneOmplLogPerScenario) {
+  ASSERT_EQ(bboe({"export", (kWork / "two_threads").string(), "--ompl-log", (kWork / "tiny.log").string()}), 0);
+  for (const char* scenario : {"easy", "unicycle"}) {
+    std::ifstream in(kWork / fmt::format("tiny_{}.log", scenario));
+    std::string first, second;
+    std::getline(in, first);
+    std::getline(in, second);
+    EXPECT_EQ(first, "BBoE version 0.1.0");
+    EXPECT_EQ(second, fmt::format("Experiment {}", scenario));
+  }
+}
+
+TEST_F(SweepEndToEnd, ReportDrawsEveryFigureForTheDataPresent) {
+  const fs::path out = kWork / "report";
+  ASSERT_EQ(bboe({"report", (kWork / "two_threads").string(), "--out", out.string()}), 0);
+  for (const char* file : {"fig5_time_success.png", "fig5_cost.png", "fig6_unicycle_car.png", "fig7_ablation_time_success.png",
+                           "fig7_ablation_cost.png", "tables.md", "tables.tex", "summary.md"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+    EXPECT_GT(fs::file_size(out / file), 0u) << file;
+  }
+}
+
+}  // namespace
+}  // namespace bboe::test

@@ -100,11 +100,15 @@ struct Endpoints {
   Pose2 goal;
 };
 
+// Millimetres and milliradians keep the written files readable.
+double roundToThousandths(double v) { return std::round(v * 1000.0) / 1000.0; }
+
 Endpoints randomEndpoints(Random& random, double robot_radius) {
   const double margin = robot_radius + kStartGoalMargin;
   const auto sample = [&] {
-    return Pose2{random.uniform(margin, kRandomWorldSize - margin), random.uniform(margin, kRandomWorldSize - margin),
-                 random.uniform(-std::numbers::pi, std::numbers::pi)};
+    return Pose2{roundToThousandths(random.uniform(margin, kRandomWorldSize - margin)),
+                 roundToThousandths(random.uniform(margin, kRandomWorldSize - margin)),
+                 roundToThousandths(random.uniform(-3.14159, 3.14159))};
   };
   while (true) {
     const Endpoints e{sample(), sample()};

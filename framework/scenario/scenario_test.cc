@@ -70,6 +70,9 @@ TEST(Dynobench, EveryProblemFileParses) {
     // The folder names dynobench's system; the registry resolves it by alias.
     EXPECT_EQ(builtinSystems().find(entry.path().parent_path().filename().string())->name, s.system->name());
     EXPECT_FALSE(s.world.obstacles().empty());
+    // Written back, dynobench's boxes stay boxes, so dynobench can read our copy.
+    const std::string yaml = scenarioToYaml(s);
+    EXPECT_EQ(yaml.find("polygon"), std::string::npos) << yaml;
     ++files;
   }
   EXPECT_EQ(files, 9);

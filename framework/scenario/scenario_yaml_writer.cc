@@ -3,6 +3,9 @@
 // Numbers use the shortest text that reads back exactly, so a scenario round-trips bit for bit.
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -12,6 +15,9 @@
 
 namespace bboe {
 namespace {
+
+// Enough significant digits to write any double exactly.
+constexpr int kMaxDigits = 17;
 
 std::string numberText(double v) { return fmt::format("{}", v); }
 
@@ -30,19 +36,59 @@ bool sameVertices(const Polygon& a, const Polygon& b) {
                     [](const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; });
 }
 
+double roundToDigits(double v, int significant_digits) {
+  const std::string text = fmt::format("{:.{}g}", v, significant_digits);
+  double rounded = 0.0;
+  std::from_chars(text.data(), text.data() + text.size(), rounded);
+  return rounded;
+}
+
+struct BoxAxis {
+  double center = 0.0;
+  double size = 0.0;
+};
+
+// The shortest decimal centre and size whose box edges come out as exactly lo and hi. The plain
+// midpoint and width often miss by a rounding (4.4 and 4.6 do not give back 4.5 and 0.2), while
+// the file's own shorter decimals do.
+std::optional<BoxAxis> exactBoxAxis(double lo, double hi) {
+  for (int center_digits = 1; center_digits <= kMaxDigits; ++center_digits) {
+    const double center = roundToDigits(0.5 * (lo + hi), center_digits);
+    for (int size_digits = 1; size_digits <= kMaxDigits; ++size_digits) {
+      const double size = roundToDigits(hi - lo, size_digits);
+      const BoxAxis axis{center, size};
+      const Polygon box = boxPolygon(axis.center, 0.0, axis.size, 1.0);
+      if (box.vertices[0].x == lo && box.vertices[1].x == hi) return axis;
+    }
+  }
+  return std::nullopt;
+}
+
+struct ExactBox {
+  BoxAxis x;
+  BoxAxis y;
+};
+
+// The obstacle as a dynobench box when one reads back as exactly its vertices.
+std::optional<ExactBox> asExactBox(const Polygon& obstacle) {
+  if (obstacle.vertices.size() != 4) return std::nullopt;
+  const Aabb bounds = obstacle.boundingBox();
+  const std::optional<BoxAxis> x = exactBoxAxis(bounds.min_x, bounds.max_x);
+  const std::optional<BoxAxis> y = exactBoxAxis(bounds.min_y, bounds.max_y);
+  if (!x || !y) return std::nullopt;
+  const ExactBox box{*x, *y};
+  if (!sameVertices(obstacle, boxPolygon(box.x.center, box.y.center, box.x.size, box.y.size))) return std::nullopt;
+  return box;
+}
+
 void emitObstacle(YAML::Emitter& out, const Polygon& obstacle) {
-  const Aabb box = obstacle.boundingBox();
-  const double center_x = 0.5 * (box.min_x + box.max_x);
-  const double center_y = 0.5 * (box.min_y + box.max_y);
-  const double size_x = box.max_x - box.min_x;
-  const double size_y = box.max_y - box.min_y;
   out << YAML::BeginMap;
-  if (sameVertices(obstacle, boxPolygon(center_x, center_y, size_x, size_y))) {
+  if (const std::optional<ExactBox> box = asExactBox(obstacle)) {
     out << YAML::Key << "type" << YAML::Value << "box";
     out << YAML::Key << "center" << YAML::Value;
-    emitPair(out, center_x, center_y);
+    emitPair(out, box->x.center, box->y.center);
     out << YAML::Key << "size" << YAML::Value;
-    emitPair(out, size_x, size_y);
+    emitPair(out, box->x.size, box->y.size);
   } else {
     out << YAML::Key << "type" << YAML::Value << "polygon";
     out << YAML::Key << "vertices" << YAML::Value << YAML::Flow << YAML::BeginSeq;

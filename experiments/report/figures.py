@@ -15,7 +15,7 @@ def _label(group):
 
 def bubble_chart(summaries, groups, configs, title, path):
     """Circle area: success rate; colour: mean time to solution (solved runs). Unsolved cells: a cross."""
-    fig, ax = plt.subplots(figsize=(1.6 + 1.5 * len(groups), 0.9 + 0.55 * len(configs)))
+    fig, ax = plt.subplots(figsize=(4.5 + 1.5 * len(groups), 1.4 + 0.55 * len(configs)))
     xs, ys, sizes, colours = [], [], [], []
     for yi, config in enumerate(configs):
         for xi, group in enumerate(groups):
@@ -39,7 +39,7 @@ def bubble_chart(summaries, groups, configs, title, path):
     ax.set_yticks(range(len(configs)), configs)
     ax.set_xlim(-0.6, len(groups) - 0.4)
     ax.set_ylim(-0.7, len(configs) - 0.4)
-    ax.set_title(title + "\n(circle area: success rate; colour: mean time)")
+    ax.set_title(title + "\n(circle area: success rate; colour: mean time)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)

@@ -1,8 +1,135 @@
-// Placeholder until its owner lands the real subcommand; it registers nothing.
+// `bboe bundle generate|info|show`: make, inspect and draw bundles of edges.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "framework/bundle/bundle_file.h"
+#include "framework/bundle/bundle_generator.h"
 #include "framework/cli/cli_context.h"
+#include "framework/core/input_error.h"
+#include "framework/drawing/svg.h"
+#include "systems/system_registry.h"
 
 namespace bboe {
+namespace {
 
-void addBundleCommands(CLI::App&, CliContext&) {}
+struct GenerateArguments {
+  std::string system;
+  std::string model;
+  std::size_t edges = 10000;
+  std::uint64_t seed = 1;
+  std::string out;
+};
+
+int runGenerate(const GenerateArguments& args, const CliContext& ctx) {
+  const std::shared_ptr<const System> system = args.model.empty()
+                                                   ? ctx.systems->makeDefault(args.system)
+                                                   : ctx.systems->makeFromModelFile(args.system, args.model);
+  const auto started = std::chrono::steady_clock::now();
+  const EdgeBundle bundle = generateBundle(*system, {args.edges, args.seed});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  saveBundle(bundle, args.out);
+  fmt::print("{}: {} edges of {} (seed {}) in {:.3f} s, {:.0f} bytes/edge in memory\n", args.out, bundle.size(),
+             system->name(), args.seed, seconds, static_cast<double>(bundle.memoryBytes()) / bundle.size());
+  return 0;
+}
+
+// The built-in system a file names, when its default model is the one the file was made for.
+std::shared_ptr<const System> matchingBuiltin(const BundleIdentity& identity, const CliContext& ctx) {
+  if (ctx.systems->find(identity.system_name) == nullptr) return nullptr;
+  std::shared_ptr<const System> system = ctx.systems->makeDefault(identity.system_name);
+  return system->parameterHash() == identity.parameter_hash ? system : nullptr;
+}
+
+int runInfo(const std::string& path, const CliContext& ctx) {
+  BundleFileContents file = readBundleFile(path, ChecksumPolicy::kReport);
+  const BundleIdentity& id = file.identity;
+  const BundleColumns& columns = file.columns;
+  const std::size_t n = columns.edge_count;
+  const auto [shortest, longest] = std::minmax_element(columns.steps.begin(), columns.steps.end());
+  const std::shared_ptr<const System> builtin = matchingBuiltin(id, ctx);
+
+  fmt::print("file:        {} ({} bytes, format version {})\n", path, file.file_bytes, kBundleFormatVersion);
+  fmt::print("system:      {} (parameter hash {:016x}: {})\n", id.system_name, id.parameter_hash,
+             builtin ? "the built-in model" : "not the built-in model");
+  fmt::print("dimensions:  state {}, control {}, dt {}\n", id.state_dim, id.control_dim, id.dt);
+  fmt::print("edges:       {} ({} trajectory steps)\n", n, columns.trajectory.size() / id.state_dim);
+  if (n > 0) {
+    fmt::print("duration:    {}..{} steps ({:.2f}..{:.2f} s)\n", *shortest, *longest, *shortest * id.dt,
+               *longest * id.dt);
+  }
+  fmt::print("file size:   {:.1f} bytes/edge\n", static_cast<double>(file.file_bytes) / std::max<std::size_t>(n, 1));
+  const bool intact = file.checksumMatches();
+  if (builtin && intact && n > 0) {
+    const EdgeBundle bundle(*builtin, std::move(file.columns), path);
+    fmt::print("memory:      {} bytes loaded, {:.1f} bytes/edge (with indexes)\n", bundle.memoryBytes(),
+               static_cast<double>(bundle.memoryBytes()) / n);
+  }
+  fmt::print("checksum:    {} (stored {:016x}, computed {:016x})\n", intact ? "ok" : "MISMATCH", file.stored_checksum,
+             file.computed_checksum);
+  if (!intact) throw InputError(path, "checksum", "does not match the contents: the file is corrupted");
+  return 0;
+}
+
+int runShow(const std::string& path, const std::string& svg_path) {
+  const BundleFileContents file = readBundleFile(path);
+  const BundleColumns& columns = file.columns;
+  const auto dim = static_cast<std::size_t>(file.identity.state_dim);
+
+  Aabb bounds{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t f = 0; f < columns.trajectory.size(); f += dim) {
+    bounds.min_x = std::min<double>(bounds.min_x, columns.trajectory[f]);
+    bounds.max_x = std::max<double>(bounds.max_x, columns.trajectory[f]);
+    bounds.min_y = std::min<double>(bounds.min_y, columns.trajectory[f + 1]);
+    bounds.max_y = std::max<double>(bounds.max_y, columns.trajectory[f + 1]);
+  }
+  const double margin = 0.05 * std::max({bounds.max_x - bounds.min_x, bounds.max_y - bounds.min_y, 1.0});
+  bounds = {bounds.min_x - margin, bounds.min_y - margin, bounds.max_x + margin, bounds.max_y + margin};
+
+  // As paper Fig. 4: the (x, y) projection of every edge from the origin.
+  SvgDrawing drawing(bounds, 400.0 / std::max(bounds.max_x - bounds.min_x, bounds.max_y - bounds.min_y));
+  std::vector<Point2> polyline;
+  std::size_t f = 0;
+  for (std::uint32_t steps : columns.steps) {
+    polyline.assign(1, Point2{0.0, 0.0});
+    for (std::uint32_t k = 0; k < steps; ++k, f += dim) polyline.push_back({columns.trajectory[f], columns.trajectory[f + 1]});
+    drawing.addPolyline(polyline, "steelblue", 0.002);
+  }
+  drawing.addPoint({0.0, 0.0}, "black", 0.01);
+  drawing.save(svg_path);
+  fmt::print("{}: {} edges of {}\n", svg_path, columns.edge_count, file.identity.system_name);
+  return 0;
+}
+
+}  // namespace
+
+void addBundleCommands(CLI::App& app, CliContext& ctx) {
+  CLI::App* bundle = app.add_subcommand("bundle", "Generate, inspect and draw bundles of edges");
+  bundle->require_subcommand(1);
+
+  auto generate = std::make_shared<GenerateArguments>();
+  CLI::App* gen = bundle->add_subcommand("generate", "Generate a bundle (parallel; identical for a seed at any --threads)");
+  gen->add_option("--system", generate->system, "System name (see `bboe list`)")->required();
+  gen->add_option("--model", generate->model, "Model YAML overriding the system's default parameters");
+  gen->add_option("--edges", generate->edges, "Number of edges")->check(CLI::PositiveNumber);
+  gen->add_option("--seed", generate->seed, "Random seed");
+  gen->add_option("-o,--out", generate->out, "Bundle file to write")->required();
+  gen->callback(guarded(ctx, [generate, &ctx] { return runGenerate(*generate, ctx); }));
+
+  auto info_path = std::make_shared<std::string>();
+  CLI::App* info = bundle->add_subcommand("info", "Counts, durations, memory and checksum verdict of a bundle file");
+  info->add_option("file", *info_path, "Bundle file")->required();
+  info->callback(guarded(ctx, [info_path, &ctx] { return runInfo(*info_path, ctx); }));
+
+  auto show_path = std::make_shared<std::string>();
+  auto svg_path = std::make_shared<std::string>();
+  CLI::App* show = bundle->add_subcommand("show", "Draw every edge of a bundle from the origin (paper Fig. 4)");
+  show->add_option("file", *show_path, "Bundle file")->required();
+  show->add_option("--svg", *svg_path, "SVG file to write")->required();
+  show->callback(guarded(ctx, [show_path, svg_path] { return runShow(*show_path, *svg_path); }));
+}
 
 }  // namespace bboe

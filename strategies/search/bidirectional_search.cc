@@ -42,6 +42,9 @@ class BidirectionalSearch final : public TreeSearch {
     // the node and leaves the old entry stale (lazy decrease-key).
     constexpr double kNotQueued = std::numeric_limits<double>::infinity();
     std::vector<double> queued_key(1, kNotQueued);
+    // The key a node had when it was last popped: it re-enters the queue only through a
+    // strictly better reverse node, so exploitation never repeats the same (node, target) pair.
+    std::vector<double> popped_key(1, kNotQueued);
     std::vector<int> near;
     const double d = system.stateDim();
 
@@ -63,7 +66,7 @@ class BidirectionalSearch final : public TreeSearch {
     };
     const auto enqueue = [&](int f, double r) {
       const double key = bestThroughReverse(f, r, nullptr);
-      if (key < queued_key[f]) {
+      if (key < queued_key[f] && key < popped_key[f]) {
         queue.push({key, f});
         queued_key[f] = key;
       }
@@ -107,6 +110,7 @@ class BidirectionalSearch final : public TreeSearch {
           if (top.key != queued_key[top.node]) continue;  // stale
           x_pop = top.node;
           queued_key[x_pop] = kNotQueued;
+          popped_key[x_pop] = top.key;
         }
         if (x_pop >= 0) {
           int x_best = -1;
@@ -130,6 +134,7 @@ class BidirectionalSearch final : public TreeSearch {
       if (e_for) {
         const int x_for = forward.add(parent, *e_for);
         queued_key.push_back(kNotQueued);
+        popped_key.push_back(kNotQueued);
         if (run.scenario.goal.contains(forward.node(x_for).state)) {
           finish(run, forward, x_for);
           break;

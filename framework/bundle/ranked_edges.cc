@@ -18,8 +18,15 @@ const RankedCandidate& RankedEdges::rank(std::size_t k) {
   const std::size_t lo = next == settled_.begin() ? 0 : *(next - 1) + 1;
   const std::size_t hi = next == settled_.end() ? items_.size() : *next;
   const auto begin = items_.begin();
-  std::nth_element(begin + static_cast<std::ptrdiff_t>(lo), begin + static_cast<std::ptrdiff_t>(k),
-                   begin + static_cast<std::ptrdiff_t>(hi));
+  if (k == lo) {
+    // The smallest of the slice (rank 0 above all, the one that usually succeeds): one
+    // comparison per candidate, several times cheaper than nth_element.
+    std::iter_swap(begin + static_cast<std::ptrdiff_t>(k),
+                   std::min_element(begin + static_cast<std::ptrdiff_t>(lo), begin + static_cast<std::ptrdiff_t>(hi)));
+  } else {
+    std::nth_element(begin + static_cast<std::ptrdiff_t>(lo), begin + static_cast<std::ptrdiff_t>(k),
+                     begin + static_cast<std::ptrdiff_t>(hi));
+  }
   settled_.insert(next, k);
   return items_[k];
 }

@@ -45,7 +45,7 @@ TEST_F(ParamSetTest, RejectsUnknownMalformedAndOutOfRange) {
   EXPECT_THROW(params.set("flag", "maybe"), InputError);
   EXPECT_DOUBLE_EQ(options.k_bias, 0.85);  // failed sets leave the value alone
   try {
-    params.set("k_bias", "2", "manifest.yaml");
+    params.set("k_bias", std::string("2"), "manifest.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("manifest.yaml: k_bias"), std::string::npos) << e.what();

@@ -1,5 +1,6 @@
 // `bboe sweep`, `bboe export` and `bboe report` end to end, through the built executable.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -18,7 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kWork = fs::path(BBOE_BINARY_DIR) / "sweep_end_to_end";
+// One folder per test process: ctest runs these tests in parallel processes, and each
+// suite set-up clears its folder.
+const fs::path kWork = fs::path(BBOE_BINARY_DIR) / "sweep_end_to_end" / std::to_string(::getpid());
 const std::string kScenarios = std::string(BBOE_SOURCE_DIR) + "/experiments/scenarios/";
 
 // Tiny and reproducible: the iteration budget, not the generous time limit, ends unsolved runs.

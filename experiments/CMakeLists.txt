@@ -4,6 +4,8 @@ add_library(bboe_experiments STATIC
   manifest.cc
   trial_plan.cc
   trial_runner.cc
+  child_process_trial.cc
+  process_runner.cc
   sqlite_handle.cc
   results_db.cc
   sweep_progress.cc

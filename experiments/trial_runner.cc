@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 
+#include "experiments/child_process_trial.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/validation/validator.h"
 
@@ -13,12 +14,17 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
   outcome.spec = spec;
   const auto start = std::chrono::steady_clock::now();
   try {
-    std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
-    for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
-    PlanningProblem problem;
-    problem.scenario = &scenario;
-    problem.seed = spec.seed;
-    PlanResult result = planner->solve(problem, Termination(manifest.time_limit_s, manifest.max_iterations));
+    PlanResult result;
+    if (plannerNeedsOwnProcess(config.planner)) {
+      result = planInChildProcess(scenario, config, spec, manifest);
+    } else {
+      std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
+      for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
+      PlanningProblem problem;
+      problem.scenario = &scenario;
+      problem.seed = spec.seed;
+      result = planner->solve(problem, Termination(manifest.time_limit_s, manifest.max_iterations));
+    }
     outcome.statistics = std::move(result.statistics);
     outcome.solution = std::move(result.solution);
     if (!outcome.solution.solved) {

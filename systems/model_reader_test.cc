@@ -6,6 +6,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "systems/system_test_support.h"
 #include <yaml-cpp/yaml.h>
 
 #include "framework/core/input_error.h"
@@ -26,8 +28,7 @@ class BadModelTest : public ::testing::TestWithParam<BadModel> {};
 
 TEST_P(BadModelTest, ThrowsInputErrorNamingTheKey) {
   const BadModel& bad = GetParam();
-  const std::string path = ::testing::TempDir() + "bad_model.yaml";
-  std::ofstream(path) << bad.yaml << "\n";
+  const std::string path = testing::writeModelFile("bad_model.yaml", bad.yaml);
   try {
     builtinSystems().makeFromModelFile(bad.system, path);
     FAIL() << "accepted " << bad.yaml;

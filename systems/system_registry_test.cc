@@ -6,15 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/input_error.h"
+#include "systems/system_test_support.h"
 
 namespace bboe {
 namespace {
 
-std::string writeModelFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::writeModelFile;
 
 TEST(SystemRegistryTest, FindsSystemsByNameAndDynobenchAlias) {
   const SystemRegistry& registry = builtinSystems();

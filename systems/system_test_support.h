@@ -5,11 +5,24 @@
 #include <initializer_list>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
 
 #include "framework/core/angles.h"
 #include "systems/system.h"
 
 namespace bboe::testing {
+
+// Writes a model file for one test. The process id keeps ctest's parallel test processes
+// from overwriting each other's files.
+inline std::string writeModelFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + std::to_string(::getpid()) + "_" + name;
+  std::ofstream(path) << text << "\n";
+  return path;
+}
+
 
 inline State makeState(std::initializer_list<double> values) {
   State x(static_cast<int>(values.size()));

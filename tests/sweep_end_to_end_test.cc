@@ -139,6 +139,24 @@ TEST_F(SweepEndToEnd, ResultsDoNotDependOnThreadCount) {
   EXPECT_EQ(query(one / "results.db", everything_but_times), query(db(), everything_but_times));
 }
 
+#ifdef BBOE_HAVE_OMPL
+// OMPL seeds once per process, so the sweep runs each OMPL trial in a child process of its own.
+TEST_F(SweepEndToEnd, OmplTrialsDoNotDependOnThreadCount) {
+  const fs::path manifest = writeManifest("ompl", fmt::format(
+      "name: ompl\nscenarios: [{}easy.yaml]\nplanners:\n  - {{name: ompl.rrt}}\n  - {{name: ompl.sst}}\n"
+      "trials: 3\ntime_limit_s: 30\nseed: 4\n", kScenarios));
+  const fs::path one = kWork / "ompl_one", two = kWork / "ompl_two";
+  ASSERT_EQ(bboe({"--threads", "1", "sweep", manifest.string(), "--out", one.string()}), 0);
+  ASSERT_EQ(bboe({"--threads", "2", "sweep", manifest.string(), "--out", two.string()}), 0);
+  const std::string everything_but_times =
+      "SELECT run_key, seed, solved, status, cost, solution_segments, graph_states, validated FROM runs ORDER BY run_key";
+  const std::vector<std::string> rows = query(one / "results.db", everything_but_times);
+  EXPECT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows, query(two / "results.db", everything_but_times));
+  EXPECT_EQ(count(one / "results.db", "SELECT COUNT(*) FROM runs WHERE solved = 1 AND validated = 1"), 6);
+}
+#endif
+
 TEST_F(SweepEndToEnd, RerunningAFinishedSweepRunsNothing) {
   ASSERT_EQ(bboe({"sweep", manifest_, "--out", (kWork / "two_threads").string()}), 0);
   EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);

@@ -2,8 +2,14 @@
 // Near edges ranked by distance to a desired state, ranked lazily: BestPropUsingEdgeBundle
 // (paper Alg. 2) asks for rank 0, then N, 2N, ... and usually stops at the first, so rank(k)
 // partitions only the part of the candidates that still holds rank k (std::nth_element)
-// instead of sorting all of them. Ties are broken by edge index, so the lazy ranking and a
-// full sort agree exactly.
+// instead of sorting all of them, and rank 0 is a single minimum scan.
+//
+// The selection runs on 64-bit integer keys: the distance rounded to float (whose bits order
+// like its value for non-negative numbers) above the candidate's position. Integer keys of
+// half the size make each pass several times cheaper than comparing (double, edge) pairs.
+// Candidates are kept in ascending edge order, so equal keys are broken by edge index, and the
+// lazy ranking and a full sort agree exactly. The ranking order is thus that of the distances
+// rounded to float (relative 6e-8); the reported distances stay exact.
 
 #include <cstdint>
 #include <vector>
@@ -30,6 +36,7 @@ class RankedEdges {
   bool empty() const { return items_.empty(); }
 
   // The candidate of rank k (0: the closest). Amortised O(size of the unpartitioned slice).
+  // Distances must be non-negative and not NaN.
   const RankedCandidate& rank(std::size_t k);
   // Sorts every candidate at once (what the paper's SortEdges does; for comparison).
   void sortAll();
@@ -37,8 +44,13 @@ class RankedEdges {
   const RankedCandidate& at(std::size_t i) const { return items_[i]; }
 
  private:
+  void buildKeys();
+  const RankedCandidate& candidateOf(std::uint64_t key) const { return items_[key & 0xFFFFFFFFu]; }
+
   std::vector<RankedCandidate> items_;
-  // Positions whose candidate is final: all before are <= it and all after >= it. Sorted.
+  std::vector<std::uint64_t> keys_;  // built by the first rank() or sortAll() of a ranking
+  bool keys_built_ = false;
+  // Key positions that hold their final key: all before are <= it and all after >= it. Sorted.
   std::vector<std::size_t> settled_;
   bool fully_sorted_ = false;
 };

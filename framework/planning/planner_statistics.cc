@@ -24,4 +24,26 @@ nlohmann::json PlannerStatistics::toJson() const {
   return j;
 }
 
+PlannerStatistics PlannerStatistics::fromJson(const nlohmann::json& j) {
+  PlannerStatistics s;
+  const auto read = [&j](const char* key, auto& field) {
+    if (j.contains(key) && j[key].is_number()) field = j[key].get<std::remove_reference_t<decltype(field)>>();
+  };
+  read("time_to_first_solution_s", s.time_to_first_solution_s);
+  read("first_solution_cost", s.first_solution_cost);
+  read("iterations", s.iterations);
+  read("propagation_attempts", s.propagation_attempts);
+  read("collision_checks", s.collision_checks);
+  read("forward_tree_size", s.forward_tree_size);
+  read("reverse_tree_size", s.reverse_tree_size);
+  read("time_nearest_neighbour_s", s.phases.nearest_neighbour_s);
+  read("time_selection_s", s.phases.selection_s);
+  read("time_propagation_s", s.phases.propagation_s);
+  read("time_collision_s", s.phases.collision_s);
+  if (j.contains("cost_over_time") && j["cost_over_time"].is_array()) {
+    for (const auto& sample : j["cost_over_time"]) s.cost_over_time.push_back({sample.at(0).get<double>(), sample.at(1).get<double>()});
+  }
+  return s;
+}
+
 }  // namespace bboe

@@ -32,6 +32,8 @@ struct PlannerStatistics {
   std::vector<CostSample> cost_over_time;  // for planners that improve their solution
 
   nlohmann::json toJson() const;
+  // The inverse of toJson (missing keys keep their defaults); for results read back from files.
+  static PlannerStatistics fromJson(const nlohmann::json& j);
 };
 
 // Adds the scope's duration to one phase counter.

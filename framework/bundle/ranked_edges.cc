@@ -1,6 +1,7 @@
 #include "framework/bundle/ranked_edges.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 
 namespace bboe {
@@ -8,7 +9,7 @@ namespace bboe {
 void RankedEdges::reset(std::size_t count) {
   items_.resize(count);
   keys_built_ = false;
-  settled_.clear();
+  closest_ = -1;
   fully_sorted_ = false;
 }
 
@@ -26,21 +27,29 @@ void RankedEdges::buildKeys() {
 
 const RankedCandidate& RankedEdges::rank(std::size_t k) {
   if (!keys_built_) buildKeys();
-  if (fully_sorted_) return candidateOf(keys_[k]);
-  const auto next = std::lower_bound(settled_.begin(), settled_.end(), k);
-  if (next != settled_.end() && *next == k) return candidateOf(keys_[k]);
-  // Only the slice between the neighbouring settled positions can hold rank k.
-  const auto lo = static_cast<std::ptrdiff_t>(next == settled_.begin() ? 0 : *(next - 1) + 1);
-  const auto hi = static_cast<std::ptrdiff_t>(next == settled_.end() ? keys_.size() : *next);
-  const auto begin = keys_.begin();
-  if (static_cast<std::ptrdiff_t>(k) == lo) {
-    // The smallest of the slice (rank 0 above all, the one that usually succeeds): one pass.
-    std::iter_swap(begin + lo, std::min_element(begin + lo, begin + hi));
-  } else {
-    std::nth_element(begin + lo, begin + static_cast<std::ptrdiff_t>(k), begin + hi);
+  if (!fully_sorted_ && k == 0) {
+    if (closest_ < 0) closest_ = std::min_element(keys_.begin(), keys_.end()) - keys_.begin();
+    return candidateOf(keys_[closest_]);
   }
-  settled_.insert(next, k);
+  radixSort();
   return candidateOf(keys_[k]);
+}
+
+void RankedEdges::radixSort() {
+  if (fully_sorted_) return;
+  fully_sorted_ = true;
+  // keys_ is still in position order, so a stable sort on the distance bits alone (the upper
+  // 32) is a sort on the whole key.
+  const std::size_t n = keys_.size();
+  scratch_.resize(n);
+  for (int shift = 32; shift < 64; shift += 8) {
+    std::array<std::uint32_t, 257> offset{};
+    for (const std::uint64_t key : keys_) ++offset[((key >> shift) & 0xFFu) + 1];
+    if (n == 0 || offset[((keys_.front() >> shift) & 0xFFu) + 1] == n) continue;  // one shared byte
+    for (int b = 0; b < 256; ++b) offset[b + 1] += offset[b];
+    for (const std::uint64_t key : keys_) scratch_[offset[(key >> shift) & 0xFFu]++] = key;
+    keys_.swap(scratch_);
+  }
 }
 
 void RankedEdges::sortAll() {

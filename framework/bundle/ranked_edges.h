@@ -1,15 +1,15 @@
 #pragma once
 // Near edges ranked by distance to a desired state, ranked lazily: BestPropUsingEdgeBundle
-// (paper Alg. 2) asks for rank 0, then N, 2N, ... and usually stops at the first, so rank(k)
-// partitions only the part of the candidates that still holds rank k (std::nth_element)
-// instead of sorting all of them, and rank 0 is a single minimum scan.
+// (paper Alg. 2) asks for rank 0, then N, 2N, ... and usually stops at the first. Rank 0 is
+// one minimum scan. The first request for any other rank sorts all candidates at once with a
+// stable LSD radix sort (four byte passes), which costs less than the comparison passes of
+// repeated std::nth_element calls once a few ranks are needed (a wall in front of the target).
 //
-// The selection runs on 64-bit integer keys: the distance rounded to float (whose bits order
-// like its value for non-negative numbers) above the candidate's position. Integer keys of
-// half the size make each pass several times cheaper than comparing (double, edge) pairs.
-// Candidates are kept in ascending edge order, so equal keys are broken by edge index, and the
-// lazy ranking and a full sort agree exactly. The ranking order is thus that of the distances
-// rounded to float (relative 6e-8); the reported distances stay exact.
+// The keys are 64-bit integers: the distance rounded to float (whose bits order like its value
+// for non-negative numbers) above the candidate's position. Candidates are kept in ascending
+// edge order, so equal keys are broken by edge index, and the lazy ranking and a full
+// comparison sort agree exactly. The ranking order is thus that of the distances rounded to
+// float (relative 6e-8); the reported distances stay exact.
 
 #include <cstdint>
 #include <vector>
@@ -35,8 +35,8 @@ class RankedEdges {
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
 
-  // The candidate of rank k (0: the closest). Amortised O(size of the unpartitioned slice).
-  // Distances must be non-negative and not NaN.
+  // The candidate of rank k (0: the closest): O(n) for the first request of a ranking, then
+  // O(1). Distances must be non-negative and not NaN.
   const RankedCandidate& rank(std::size_t k);
   // Sorts every candidate at once (what the paper's SortEdges does; for comparison).
   void sortAll();
@@ -45,13 +45,14 @@ class RankedEdges {
 
  private:
   void buildKeys();
+  void radixSort();
   const RankedCandidate& candidateOf(std::uint64_t key) const { return items_[key & 0xFFFFFFFFu]; }
 
   std::vector<RankedCandidate> items_;
   std::vector<std::uint64_t> keys_;  // built by the first rank() or sortAll() of a ranking
+  std::vector<std::uint64_t> scratch_;  // the radix sort's second buffer
   bool keys_built_ = false;
-  // Key positions that hold their final key: all before are <= it and all after >= it. Sorted.
-  std::vector<std::size_t> settled_;
+  std::ptrdiff_t closest_ = -1;  // position in keys_ of rank 0 before any sort, -1 unknown
   bool fully_sorted_ = false;
 };
 

@@ -13,7 +13,7 @@ add_library(bboe_experiments STATIC
   ompl_log_export.cc
   report_runner.cc
 )
-target_link_libraries(bboe_experiments PUBLIC bboe_strategies bboe_planning bboe_scenario bboe_validation bboe_solution bboe_bundle
+target_link_libraries(bboe_experiments PUBLIC bboe_strategies bboe_planning bboe_scenario bboe_validation bboe_solution bboe_bundle bboe_smoothing
                                               yaml-cpp SQLite::SQLite3 TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 # The report is run from the source tree, where its sibling modules and the manifests live.
 target_compile_definitions(bboe_experiments PRIVATE BBOE_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/report.py")

@@ -242,7 +242,7 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& source, 
   if (const Node smooth = root.child("smooth"); smooth.present()) {
     const std::string text = smooth.field().text();
     if (text != "true" && text != "false") smooth.fail("expected true or false");
-    if (text == "true") smooth.fail("path smoothing is reserved for a later version; use false");
+    m.smooth = text == "true";
   }
   return m;
 }

@@ -39,6 +39,7 @@ struct Manifest {
   // An iteration budget as well as the time budget: with it, a run that stops on iterations is
   // reproducible bit for bit on any machine (tests use it).
   std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max();
+  bool smooth = false;  // time-scale every validated solution (bboe smooth) and record its figures
   std::uint64_t seed = 1;
 
   // Everything that determines the results, in a canonical form: equal manifests (whatever

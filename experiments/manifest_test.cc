@@ -55,6 +55,11 @@ TEST(Manifest, ParsesAGridOfParameters) {
   EXPECT_EQ(m.trialCount(), 10u);
 }
 
+TEST(Manifest, SmoothIsOffUnlessAsked) {
+  EXPECT_FALSE(parse(withLine("seed", "seed: 1")).smooth);
+  EXPECT_TRUE(parse(withLine("seed", "seed: 1\nsmooth: true")).smooth);
+}
+
 TEST(Manifest, ExpandsRandomFamilies) {
   const Manifest m = parse(withLine("scenarios", "scenarios: [{random: {difficulty: hard, count: 3, seed: 4}}, scenarios/easy.yaml]"));
   ASSERT_EQ(m.scenarios.size(), 4u);
@@ -102,7 +107,6 @@ TEST(ManifestErrors, Numbers) {
   expectError(withLine("time_limit_s", "time_limit_s: -1"), "time_limit_s", "must be positive");
   expectError(withLine("seed", "seed: -3"), "seed", "whole number >= 0");
   expectError(withLine("seed", "seed: 1\nmax_iterations: 0"), "max_iterations", "whole number >= 1");
-  expectError(withLine("seed", "seed: 1\nsmooth: true"), "smooth", "reserved");
   expectError(withLine("seed", "seed: 1\nsmooth: perhaps"), "smooth", "true or false");
 }
 

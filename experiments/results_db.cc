@@ -32,6 +32,8 @@ CREATE TABLE IF NOT EXISTS runs
    forward_tree_size INTEGER, reverse_tree_size INTEGER,
    time_nearest_neighbour REAL, time_selection REAL, time_propagation REAL, time_collision REAL,
    validated BOOLEAN, verdict TEXT, solution_file TEXT,
+   travel_time_before REAL, travel_time_after REAL, path_length_before REAL, path_length_after REAL,
+   max_acceleration_before REAL, max_acceleration_after REAL, smoothing_solve_time REAL, smoothed BOOLEAN,
    FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
    FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
 CREATE TABLE IF NOT EXISTS progress
@@ -167,8 +169,9 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       "INSERT INTO runs (experimentid, plannerid, time, solved, status, approximate_solution, correct_solution, solution_length, "
       "solution_segments, graph_states, run_key, trial, seed, time_to_first_solution, cost, iterations, propagation_attempts, "
       "collision_checks, forward_tree_size, reverse_tree_size, time_nearest_neighbour, time_selection, time_propagation, "
-      "time_collision, validated, verdict, solution_file) "
-      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "time_collision, validated, verdict, solution_file, travel_time_before, travel_time_after, path_length_before, "
+      "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed) "
+      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const auto as_int = [](auto v) { return static_cast<std::int64_t>(v); };
   insert.bind(1, experiment_ids_.at(outcome.spec.scenario_index))
       .bind(2, config_ids_.at(outcome.spec.config_index))
@@ -196,6 +199,20 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       .bind(24, validated)
       .bind(25, outcome.verdict)
       .bind(26, solution_file);
+  // Smoothing columns (smooth: true): the linear channel's peak acceleration (v or a), in m/s^2.
+  const auto smoothed = [&](auto field) -> std::optional<double> {
+    if (!outcome.smoothing) return std::nullopt;
+    return field(*outcome.smoothing);
+  };
+  const auto peak = [](const std::vector<double>& peaks) { return peaks.empty() ? 0.0 : peaks.front(); };
+  insert.bind(27, smoothed([](const SmoothingReport& r) { return r.travel_time_before; }))
+      .bind(28, smoothed([](const SmoothingReport& r) { return r.travel_time_after; }))
+      .bind(29, smoothed([](const SmoothingReport& r) { return r.path_length_before; }))
+      .bind(30, smoothed([](const SmoothingReport& r) { return r.path_length_after; }))
+      .bind(31, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_before); }))
+      .bind(32, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_after); }))
+      .bind(33, smoothed([](const SmoothingReport& r) { return r.solve_time_s; }))
+      .bind(34, smoothed([](const SmoothingReport& r) { return r.smoothed ? 1.0 : 0.0; }));
   insert.run();
   const std::int64_t run_id = connection_.lastInsertId();
   SqliteStatement progress = connection_.prepare("INSERT OR IGNORE INTO progress (runid, time, best_cost) VALUES (?, ?, ?)");

@@ -36,6 +36,7 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
       outcome.solved = report.valid;
       outcome.status = report.valid ? RunStatus::kExactSolution : RunStatus::kInvalidSolution;
       outcome.verdict = report.verdict;
+      if (outcome.solved && manifest.smooth) outcome.smoothing = smoothSolution(scenario, outcome.solution).report;
     }
   } catch (const std::exception& e) {
     // One failing trial must not take a long sweep down; it is recorded as a crash.

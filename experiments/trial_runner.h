@@ -8,6 +8,7 @@
 #include "experiments/trial_plan.h"
 #include "framework/planning/planner_statistics.h"
 #include "framework/scenario/scenario.h"
+#include "framework/smoothing/smoother.h"
 #include "framework/solution/solution.h"
 
 namespace bboe {
@@ -20,6 +21,7 @@ struct TrialOutcome {
   double wall_time_s = 0.0;
   PlannerStatistics statistics;
   Solution solution;  // kept for every planner-solved trial, valid or not
+  std::optional<SmoothingReport> smoothing;  // with `smooth: true`, for every solved trial
 };
 
 TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, const TrialSpec& spec, const Manifest& manifest);

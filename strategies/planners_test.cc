@@ -39,7 +39,7 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
 
 // The issue asks bboe and bboe_uni for seeds 1..20, the Monte-Carlo baselines for 1..10.
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
-                         ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20),
+                         ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20),
                                            std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10)),
                          [](const auto& info) { return std::get<0>(info.param); });
 

@@ -157,6 +157,21 @@ TEST_F(SweepEndToEnd, OmplTrialsDoNotDependOnThreadCount) {
 }
 #endif
 
+TEST_F(SweepEndToEnd, SmoothRecordsTheSmoothingColumnsOfEverySolvedTrial) {
+  const fs::path manifest = writeManifest("smooth", fmt::format(
+      "name: smooth\nscenarios: [{}easy.yaml]\nplanners:\n  - {{name: bboe}}\n"
+      "trials: 2\ntime_limit_s: 30\nseed: 5\nsmooth: true\n", kScenarios));
+  const fs::path out = kWork / "smooth";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE solved = 1"), 2);
+  // Smoothed, or returned unchanged with smoothed = 0: either way every column is filled.
+  EXPECT_EQ(count(out / "results.db",
+                  "SELECT COUNT(*) FROM runs WHERE travel_time_before > 0 AND travel_time_after > 0 AND "
+                  "path_length_after > 0 AND max_acceleration_after >= 0 AND smoothing_solve_time >= 0 AND smoothed IS NOT NULL"),
+            2);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE smoothed = 1 AND max_acceleration_after > 0.25 + 1e-9"), 0);
+}
+
 TEST_F(SweepEndToEnd, RerunningAFinishedSweepRunsNothing) {
   ASSERT_EQ(bboe({"sweep", manifest_, "--out", (kWork / "two_threads").string()}), 0);
   EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);

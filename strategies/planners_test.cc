@@ -37,11 +37,24 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
   }
 }
 
-// The issue asks bboe and bboe_uni for seeds 1..20, the Monte-Carlo baselines for 1..10.
+// The issues ask bboe and bboe_uni for seeds 1..20, every baseline and OMPL peer for 1..10.
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
                          ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20),
-                                           std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10)),
+                                           std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10)),
                          [](const auto& info) { return std::get<0>(info.param); });
+
+#ifdef BBOE_HAVE_OMPL
+// One process seeds OMPL once (strategies/ompl/ompl_seed.h): later runs continue its stream,
+// so these runs are reproducible for a fixed test order.
+INSTANTIATE_TEST_SUITE_P(OmplPeers, SolvesEasy,
+                         ::testing::Values(std::make_tuple("ompl.rrt", 10), std::make_tuple("ompl.sst", 10),
+                                           std::make_tuple("ompl.kpiece1", 10), std::make_tuple("ompl.pdst", 10),
+                                           std::make_tuple("ompl.est", 10)),
+                         [](const auto& info) {
+                           std::string name = std::get<0>(info.param);
+                           return name.replace(name.find('.'), 1, "_");
+                         });
+#endif
 
 TEST(Planners, SameSeedSameAnswer) {
   for (const std::string name : {"bboe", "gbrrt"}) {

@@ -56,11 +56,7 @@ RankedEdges& BundleQuery::rankNearEdges(const State& x, const State& target, dou
   squaredDistances(columns.data(), local_target, every_edge ? nullptr : ws.near.data(), count,
                    ws.squared_distances.data());
 
-  ws.ranked.reset(count);
-  auto& candidates = ws.ranked.candidates();
-  for (std::size_t j = 0; j < count; ++j) {
-    candidates[j] = {ws.squared_distances[j], every_edge ? static_cast<std::uint32_t>(j) : ws.near[j]};
-  }
+  ws.ranked.assign(ws.squared_distances.data(), every_edge ? nullptr : ws.near.data(), count);
   return ws.ranked;
 }
 

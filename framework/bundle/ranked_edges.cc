@@ -13,15 +13,35 @@ void RankedEdges::reset(std::size_t count) {
   fully_sorted_ = false;
 }
 
+namespace {
+
+std::uint64_t keyOf(double squared_distance, std::size_t position) {
+  const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(squared_distance));
+  return (static_cast<std::uint64_t>(distance_bits) << 32) | static_cast<std::uint32_t>(position);
+}
+
+}  // namespace
+
+void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
+  items_.resize(count);
+  keys_.resize(count);
+  std::uint64_t smallest = ~std::uint64_t{0};
+  for (std::size_t i = 0; i < count; ++i) {
+    items_[i] = {squared_distances[i], edges ? edges[i] : static_cast<std::uint32_t>(i)};
+    keys_[i] = keyOf(squared_distances[i], i);
+    smallest = std::min(smallest, keys_[i]);
+  }
+  keys_built_ = true;
+  closest_ = count == 0 ? -1 : static_cast<std::ptrdiff_t>(smallest & 0xFFFFFFFFu);
+  fully_sorted_ = false;
+}
+
 void RankedEdges::buildKeys() {
   // Equal keys must fall to the lower edge index; BundleQuery fills candidates in edge order.
   const auto by_edge = [](const RankedCandidate& a, const RankedCandidate& b) { return a.edge < b.edge; };
   if (!std::is_sorted(items_.begin(), items_.end(), by_edge)) std::sort(items_.begin(), items_.end(), by_edge);
   keys_.resize(items_.size());
-  for (std::size_t i = 0; i < items_.size(); ++i) {
-    const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(items_[i].squared_distance));
-    keys_[i] = (static_cast<std::uint64_t>(distance_bits) << 32) | static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < items_.size(); ++i) keys_[i] = keyOf(items_[i].squared_distance, i);
   keys_built_ = true;
 }
 

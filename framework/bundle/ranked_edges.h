@@ -31,6 +31,9 @@ class RankedEdges {
   // Starts a new ranking of `count` candidates, filled through candidates(); keeps capacity.
   void reset(std::size_t count);
   std::vector<RankedCandidate>& candidates() { return items_; }
+  // Starts a new ranking from distances and their edges (ascending; null means 0..count-1),
+  // building the keys and finding rank 0 in the same pass.
+  void assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count);
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }

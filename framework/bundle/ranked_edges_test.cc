@@ -65,3 +65,25 @@ TEST(RankedEdgesTest, ResetStartsAFreshRanking) {
 
 }  // namespace
 }  // namespace bboe
+
+namespace bboe {
+namespace {
+
+TEST(RankedEdgesTest, AssignRanksLikeFillingCandidates) {
+  SplitMix64 rng(21);
+  std::vector<double> distances(800);
+  std::vector<std::uint32_t> edges(800);
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    distances[i] = static_cast<double>(rng.uniformInt(0, 60));
+    edges[i] = static_cast<std::uint32_t>(3 * i + 1);
+  }
+  RankedEdges filled, assigned;
+  filled.reset(distances.size());
+  for (std::size_t i = 0; i < distances.size(); ++i) filled.candidates()[i] = {distances[i], edges[i]};
+  assigned.assign(distances.data(), edges.data(), distances.size());
+  filled.sortAll();
+  for (std::size_t k : {0u, 1u, 37u, 400u, 799u}) EXPECT_EQ(assigned.rank(k), filled.rank(k)) << "rank " << k;
+}
+
+}  // namespace
+}  // namespace bboe

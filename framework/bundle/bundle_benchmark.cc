@@ -10,7 +10,7 @@
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/bundle_test_support.h"
 #include "framework/bundle/edge_propagator.h"
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 
 namespace bboe {
 namespace {

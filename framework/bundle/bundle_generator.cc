@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 #include "framework/core/input_error.h"
 
 namespace bboe {

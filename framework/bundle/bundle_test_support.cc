@@ -1,6 +1,6 @@
 #include "framework/bundle/bundle_test_support.h"
 
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 #include "systems/system_registry.h"
 
 namespace bboe::testing {

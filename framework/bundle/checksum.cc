@@ -3,7 +3,7 @@
 #include <cstring>
 #include <initializer_list>
 
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 
 namespace bboe {
 namespace {

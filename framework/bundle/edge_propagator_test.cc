@@ -5,7 +5,7 @@
 #include "framework/bundle/bundle_generator.h"
 #include "framework/bundle/bundle_test_support.h"
 #include "framework/bundle/edge_placement.h"
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 
 namespace bboe {
 namespace {

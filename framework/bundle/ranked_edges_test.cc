@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/bundle/random_stream.h"
+#include "framework/core/random.h"
 
 namespace bboe {
 namespace {

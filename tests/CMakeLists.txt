@@ -1,10 +1,18 @@
 # End-to-end tests of the bboe executable: they run it as a child process, as a user would.
 if(BBOE_BUILD_TESTS)
+  add_library(bboe_test_child_process STATIC child_process.cc)
+
   bboe_add_gtest(sweep_end_to_end_test
-    SOURCES sweep_end_to_end_test.cc child_process.cc
-    LIBS SQLite::SQLite3 fmt::fmt)
-  target_compile_definitions(sweep_end_to_end_test PRIVATE BBOE_EXECUTABLE="$<TARGET_FILE:bboe>")
-  add_dependencies(sweep_end_to_end_test bboe)
+    SOURCES sweep_end_to_end_test.cc
+    LIBS bboe_test_child_process SQLite::SQLite3 fmt::fmt)
+  bboe_add_gtest(cli_end_to_end_test
+    SOURCES cli_end_to_end_test.cc
+    LIBS bboe_test_child_process)
+
+  foreach(test sweep_end_to_end_test cli_end_to_end_test)
+    target_compile_definitions(${test} PRIVATE BBOE_EXECUTABLE="$<TARGET_FILE:bboe>")
+    add_dependencies(${test} bboe)
+  endforeach()
   if(BBOE_HAVE_OMPL)
     target_compile_definitions(sweep_end_to_end_test PRIVATE BBOE_HAVE_OMPL=1)
   endif()

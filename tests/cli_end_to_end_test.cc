@@ -1,0 +1,113 @@
+// The bboe command line as a user meets it: exit codes 0 / 1 / 2, one-line errors naming the
+// file and the field, and no half-written output on bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/child_process.h"
+
+namespace bboe::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kWork = fs::path(BBOE_BINARY_DIR) / "cli_end_to_end" / std::to_string(::getpid());
+const std::string kScenarios = std::string(BBOE_SOURCE_DIR) + "/experiments/scenarios/";
+
+class Cli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(kWork);
+    fs::create_directories(kWork);
+  }
+
+  int bboe(const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {BBOE_EXECUTABLE};
+    argv.insert(argv.end(), args.begin(), args.end());
+    fs::remove(log_);
+    return runToCompletion(argv, log_.string());
+  }
+  std::string output() const {
+    std::ifstream in(log_);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path path = kWork / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  fs::path log_ = kWork / "cli.log";
+};
+
+TEST_F(Cli, ScenarioShowDrawsAShippedScenario) {
+  const fs::path svg = kWork / "hard.svg";
+  EXPECT_EQ(bboe({"scenario", "show", kScenarios + "hard.yaml", "--svg", svg.string()}), 0) << output();
+  EXPECT_TRUE(fs::is_regular_file(svg));
+}
+
+TEST_F(Cli, MalformedScenarioExitsTwoNamingFileAndField) {
+  const fs::path bad = write("bad_start.yaml",
+                             "environment: {min: [0, 0], max: [10, 10], obstacles: []}\n"
+                             "robots: [{type: diff_drive, start: [1, 1], goal: [8, 8, 0]}]\n");
+  EXPECT_EQ(bboe({"scenario", "show", bad.string()}), 2);
+  EXPECT_NE(output().find(bad.string()), std::string::npos) << output();
+  EXPECT_NE(output().find("robots[0].start"), std::string::npos) << output();
+}
+
+TEST_F(Cli, PlanWritesAValidSolutionAndValidateAcceptsIt) {
+  const fs::path solution = kWork / "easy.json";
+  const fs::path svg = kWork / "easy_plan.svg";
+  ASSERT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--seed", "3", "--time-limit", "30", "--out",
+                  solution.string(), "--svg", svg.string()}),
+            0)
+      << output();
+  EXPECT_TRUE(fs::is_regular_file(svg));
+  EXPECT_EQ(bboe({"validate", kScenarios + "easy.yaml", solution.string()}), 0) << output();
+  EXPECT_EQ(output().rfind("valid", 0), 0u) << output();
+}
+
+TEST_F(Cli, ValidateRejectsASolutionForAnotherScenario) {
+  const fs::path solution = kWork / "easy_for_hard.json";
+  ASSERT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--seed", "4", "--time-limit", "30", "--out", solution.string()}), 0);
+  EXPECT_EQ(bboe({"validate", kScenarios + "hard.yaml", solution.string()}), 1) << output();
+}
+
+TEST_F(Cli, UnsolvedPlanExitsOneAndSaysSo) {
+  const fs::path solution = kWork / "unsolved.json";
+  EXPECT_EQ(bboe({"plan", kScenarios + "very_hard.yaml", "--seed", "1", "--max-iterations", "1", "--out", solution.string()}), 1);
+  std::ifstream in(solution);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("\"solved\": false"), std::string::npos) << text.str();
+}
+
+TEST_F(Cli, BadPlannerInputExitsTwoAndWritesNothing) {
+  const fs::path solution = kWork / "never.json";
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "nope", "--out", solution.string()}), 2);
+  EXPECT_NE(output().find("nope"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--param", "k_bias=1.5", "--out", solution.string()}), 2);
+  EXPECT_NE(output().find("k_bias"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--param", "no_such_param=1", "--out", solution.string()}), 2);
+  EXPECT_FALSE(fs::exists(solution));
+}
+
+TEST_F(Cli, CorruptSolutionExitsTwo) {
+  const fs::path bad = write("corrupt.json", "{\"format\": \"bboe-solution/1\", \"segments\": [");
+  EXPECT_EQ(bboe({"validate", kScenarios + "easy.yaml", bad.string()}), 2);
+  EXPECT_NE(output().find(bad.string()), std::string::npos) << output();
+}
+
+TEST_F(Cli, ListNamesEveryPlannerWithItsParameters) {
+  EXPECT_EQ(bboe({"list"}), 0);
+  for (const char* name : {"diff_drive", "biased_skip_n", "bidirectional", "bboe", "gbrrt", "rrt_star", "k_bias"})
+    EXPECT_NE(output().find(name), std::string::npos) << name;
+}
+
+}  // namespace
+}  // namespace bboe::test

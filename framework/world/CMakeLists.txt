@@ -9,4 +9,4 @@ bboe_add_gtest(obstacle_grid_test SOURCES obstacle_grid_test.cc LIBS bboe_world)
 bboe_add_gtest(world_test SOURCES world_test.cc LIBS bboe_world)
 bboe_add_gtest(state_validity_checker_test SOURCES state_validity_checker_test.cc LIBS bboe_world bboe_systems)
 
-bboe_add_benchmark(collision_benchmark SOURCES collision_benchmark.cc LIBS bboe_world bboe_systems)
+bboe_add_benchmark(collision_benchmark SOURCES collision_benchmark.cc LIBS bboe_scenario bboe_world bboe_systems)

@@ -1,6 +1,5 @@
-// Cost of one footprint check (place the footprint, then World::isValid) per built-in system.
-// The world is built here: ~40 random boxes in 20 x 20 m, fixed seed, since the shipped
-// scenarios (experiments/scenarios/) had not landed when this was written.
+// Cost of one footprint check (place the footprint, then World::isValid) per built-in system,
+// in the shipped hard scenario, at random states (fixed seed).
 //   cmake --build <build> --target collision_benchmark && <build>/framework/world/collision_benchmark
 
 #include <benchmark/benchmark.h>
@@ -11,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/scenario/scenario.h"
 #include "framework/world/state_validity_checker.h"
 #include "systems/system_registry.h"
 
@@ -18,30 +18,12 @@ namespace bboe {
 namespace {
 
 constexpr double kSide = 20.0;
-constexpr int kBoxes = 40;
 constexpr std::size_t kStates = 4096;  // cycled through, so branch history does not memorise answers
 
+// The shipped hard scenario (20 x 20 m, 25 % covered, walls with 1.0-1.4 m gaps).
 World benchmarkWorld() {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> centre(0.0, kSide);
-  std::uniform_real_distribution<double> size(0.5, 2.0);
-  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
-  std::vector<Polygon> boxes;
-  for (int i = 0; i < kBoxes; ++i) {
-    const double cx = centre(rng);
-    const double cy = centre(rng);
-    const double half_length = 0.5 * size(rng);
-    const double half_width = 0.5 * size(rng);
-    const double angle = yaw(rng);
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
-    Polygon box;
-    for (const auto& [u, v] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}}) {
-      box.vertices.push_back({cx + c * u * half_length - s * v * half_width, cy + s * u * half_length + c * v * half_width});
-    }
-    boxes.push_back(std::move(box));
-  }
-  return World(Aabb{0.0, 0.0, kSide, kSide}, std::move(boxes));
+  Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/hard.yaml", builtinSystems());
+  return std::move(scenario.world);
 }
 
 // Positions anywhere in the world, every other component uniform within the state bounds (the

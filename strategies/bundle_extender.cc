@@ -12,11 +12,13 @@ namespace {
 // ranks, plain near edges otherwise.
 class BundleCandidates final : public EdgeCandidates {
  public:
-  BundleCandidates(BundleQueryWorkspace& ws, bool ranked, std::function<std::optional<Expansion>(std::uint32_t)> try_edge)
-      : ws_(ws), ranked_(ranked), try_edge_(std::move(try_edge)) {}
+  BundleCandidates(BundleQueryWorkspace& ws, bool ranked, double& selection_time,
+                   std::function<std::optional<Expansion>(std::uint32_t)> try_edge)
+      : ws_(ws), ranked_(ranked), selection_time_(selection_time), try_edge_(std::move(try_edge)) {}
 
   int size() const override { return static_cast<int>(ranked_ ? ws_.ranked.size() : ws_.near.size()); }
   Candidate ranked(int k) override {
+    PhaseTimer t(selection_time_);  // ranking beyond rank 0 sorts: part of selection
     const RankedCandidate& c = ws_.ranked.rank(k);
     return {c.edge, c.squared_distance};
   }
@@ -30,6 +32,7 @@ class BundleCandidates final : public EdgeCandidates {
  private:
   BundleQueryWorkspace& ws_;
   bool ranked_;
+  double& selection_time_;
   std::function<std::optional<Expansion>(std::uint32_t)> try_edge_;
 };
 
@@ -66,7 +69,7 @@ class BundleExtender final : public Extender {
       if (ranks) query_.rankNearEdges(node, target, options_.theta, edge_direction, ws_);
       else query_.nearEdges(node, options_.theta, edge_direction, ws_);
     }
-    BundleCandidates candidates(ws_, ranks, [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); });
+    BundleCandidates candidates(ws_, ranks, stats.phases.selection_s, [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); });
     return selection->select(candidates, rng);
   }
 

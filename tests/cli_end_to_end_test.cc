@@ -103,6 +103,13 @@ TEST_F(Cli, CorruptSolutionExitsTwo) {
   EXPECT_NE(output().find(bad.string()), std::string::npos) << output();
 }
 
+TEST_F(Cli, BenchPrintsOneRowPerScenarioAndPlanner) {
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "bboe", "--planner", "rrt", "--seeds", "2"}), 0) << output();
+  EXPECT_NE(output().find("| easy | bboe | 2/2 |"), std::string::npos) << output();
+  EXPECT_NE(output().find("| easy | rrt | 2/2 |"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "nope"}), 2);
+}
+
 TEST_F(Cli, ListNamesEveryPlannerWithItsParameters) {
   EXPECT_EQ(bboe({"list"}), 0);
   for (const char* name : {"diff_drive", "biased_skip_n", "bidirectional", "bboe", "gbrrt", "rrt_star", "k_bias"})

@@ -6,6 +6,7 @@ add_library(bboe_cli STATIC
   cli_validate.cc
   cli_bundle.cc
   cli_plan.cc
+  cli_bench.cc
   cli_smooth.cc
   cli_experiments.cc
 )

@@ -36,6 +36,7 @@ int runCli(int argc, char** argv) {
   addValidateCommand(app, ctx);
   addBundleCommands(app, ctx);
   addPlanCommand(app, ctx);
+  addBenchCommand(app, ctx);
   addSmoothCommand(app, ctx);
   addExperimentCommands(app, ctx);
 

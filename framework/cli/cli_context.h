@@ -25,6 +25,7 @@ void addScenarioCommands(CLI::App& app, CliContext& ctx);
 void addValidateCommand(CLI::App& app, CliContext& ctx);
 void addBundleCommands(CLI::App& app, CliContext& ctx);
 void addPlanCommand(CLI::App& app, CliContext& ctx);
+void addBenchCommand(CLI::App& app, CliContext& ctx);
 void addSmoothCommand(CLI::App& app, CliContext& ctx);
 void addExperimentCommands(CLI::App& app, CliContext& ctx);
 

@@ -19,12 +19,12 @@ class BundleCandidates final : public EdgeCandidates {
   int size() const override { return static_cast<int>(ranked_ ? ws_.ranked.size() : ws_.near.size()); }
   Candidate ranked(int k) override {
     PhaseTimer t(selection_time_);  // ranking beyond rank 0 sorts: part of selection
-    const RankedCandidate& c = ws_.ranked.rank(k);
+    const RankedCandidate c = ws_.ranked.rank(k);
     return {c.edge, c.squared_distance};
   }
   Candidate at(int i) const override {
     if (!ranked_) return {ws_.near[i], 0.0};
-    const RankedCandidate& c = ws_.ranked.at(i);
+    const RankedCandidate c = ws_.ranked.at(i);
     return {c.edge, c.squared_distance};
   }
   std::optional<Expansion> tryEdge(std::uint32_t edge) override { return try_edge_(edge); }

@@ -3,54 +3,41 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <numeric>
 
 namespace bboe {
 
-void RankedEdges::reset(std::size_t count) {
-  items_.resize(count);
-  keys_built_ = false;
-  closest_ = -1;
-  fully_sorted_ = false;
-}
-
-namespace {
-
-std::uint64_t keyOf(double squared_distance, std::size_t position) {
-  const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(squared_distance));
-  return (static_cast<std::uint64_t>(distance_bits) << 32) | static_cast<std::uint32_t>(position);
-}
-
-}  // namespace
-
 void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
-  items_.resize(count);
+  distances_ = squared_distances;
+  edges_ = edges;
+  count_ = count;
+  // Equal keys fall to the lower position, so positions must follow edge order.
+  if (edges && !std::is_sorted(edges, edges + count)) {
+    std::vector<std::size_t> order(count);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [edges](std::size_t a, std::size_t b) { return edges[a] < edges[b]; });
+    sorted_distances_.resize(count);
+    sorted_edges_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      sorted_distances_[i] = squared_distances[order[i]];
+      sorted_edges_[i] = edges[order[i]];
+    }
+    distances_ = sorted_distances_.data();
+    edges_ = sorted_edges_.data();
+  }
   keys_.resize(count);
   std::uint64_t smallest = ~std::uint64_t{0};
   for (std::size_t i = 0; i < count; ++i) {
-    items_[i] = {squared_distances[i], edges ? edges[i] : static_cast<std::uint32_t>(i)};
-    keys_[i] = keyOf(squared_distances[i], i);
+    const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(distances_[i]));
+    keys_[i] = (static_cast<std::uint64_t>(distance_bits) << 32) | static_cast<std::uint32_t>(i);
     smallest = std::min(smallest, keys_[i]);
   }
-  keys_built_ = true;
   closest_ = count == 0 ? -1 : static_cast<std::ptrdiff_t>(smallest & 0xFFFFFFFFu);
   fully_sorted_ = false;
 }
 
-void RankedEdges::buildKeys() {
-  // Equal keys must fall to the lower edge index; BundleQuery fills candidates in edge order.
-  const auto by_edge = [](const RankedCandidate& a, const RankedCandidate& b) { return a.edge < b.edge; };
-  if (!std::is_sorted(items_.begin(), items_.end(), by_edge)) std::sort(items_.begin(), items_.end(), by_edge);
-  keys_.resize(items_.size());
-  for (std::size_t i = 0; i < items_.size(); ++i) keys_[i] = keyOf(items_[i].squared_distance, i);
-  keys_built_ = true;
-}
-
-const RankedCandidate& RankedEdges::rank(std::size_t k) {
-  if (!keys_built_) buildKeys();
-  if (!fully_sorted_ && k == 0) {
-    if (closest_ < 0) closest_ = std::min_element(keys_.begin(), keys_.end()) - keys_.begin();
-    return candidateOf(keys_[closest_]);
-  }
+RankedCandidate RankedEdges::rank(std::size_t k) {
+  if (!fully_sorted_ && k == 0) return at(static_cast<std::size_t>(closest_));
   radixSort();
   return candidateOf(keys_[k]);
 }
@@ -73,7 +60,6 @@ void RankedEdges::radixSort() {
 }
 
 void RankedEdges::sortAll() {
-  if (!keys_built_) buildKeys();
   if (fully_sorted_) return;
   std::sort(keys_.begin(), keys_.end());
   fully_sorted_ = true;

@@ -28,34 +28,35 @@ struct RankedCandidate {
 
 class RankedEdges {
  public:
-  // Starts a new ranking of `count` candidates, filled through candidates(); keeps capacity.
-  void reset(std::size_t count);
-  std::vector<RankedCandidate>& candidates() { return items_; }
-  // Starts a new ranking from distances and their edges (ascending; null means 0..count-1),
-  // building the keys and finding rank 0 in the same pass.
+  // Starts a new ranking of `count` candidates. `squared_distances` and `edges` (null: edges
+  // 0..count-1) are read in place, so they must outlive the ranking unchanged (BundleQuery
+  // keeps them in its workspace). Keys and rank 0 are built in the same pass.
   void assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count);
 
-  std::size_t size() const { return items_.size(); }
-  bool empty() const { return items_.empty(); }
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
 
-  // The candidate of rank k (0: the closest): O(n) for the first request of a ranking, then
-  // O(1). Distances must be non-negative and not NaN.
-  const RankedCandidate& rank(std::size_t k);
-  // Sorts every candidate at once (what the paper's SortEdges does; for comparison).
+  // The candidate of rank k (0: the closest): O(1) for rank 0, one O(n) sort for the first
+  // other rank, then O(1). Distances must be non-negative and not NaN.
+  RankedCandidate rank(std::size_t k);
+  // Sorts every candidate with std::sort (what the paper's SortEdges does; for comparison).
   void sortAll();
   // Candidate at storage position i, in no particular order: for uniform random picks.
-  const RankedCandidate& at(std::size_t i) const { return items_[i]; }
+  RankedCandidate at(std::size_t i) const { return {distances_[i], edges_ ? edges_[i] : static_cast<std::uint32_t>(i)}; }
 
  private:
-  void buildKeys();
   void radixSort();
-  const RankedCandidate& candidateOf(std::uint64_t key) const { return items_[key & 0xFFFFFFFFu]; }
+  RankedCandidate candidateOf(std::uint64_t key) const { return at(key & 0xFFFFFFFFu); }
 
-  std::vector<RankedCandidate> items_;
-  std::vector<std::uint64_t> keys_;  // built by the first rank() or sortAll() of a ranking
+  const double* distances_ = nullptr;
+  const std::uint32_t* edges_ = nullptr;
+  std::size_t count_ = 0;
+  // Copies in edge order, used only when the caller's edges are not ascending.
+  std::vector<double> sorted_distances_;
+  std::vector<std::uint32_t> sorted_edges_;
+  std::vector<std::uint64_t> keys_;
   std::vector<std::uint64_t> scratch_;  // the radix sort's second buffer
-  bool keys_built_ = false;
-  std::ptrdiff_t closest_ = -1;  // position in keys_ of rank 0 before any sort, -1 unknown
+  std::ptrdiff_t closest_ = -1;         // position in keys_ of rank 0 before any sort
   bool fully_sorted_ = false;
 };
 

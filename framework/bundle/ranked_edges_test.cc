@@ -7,18 +7,29 @@
 namespace bboe {
 namespace {
 
-// Candidates with many exact ties, so the edge-index tie break matters.
-void fill(RankedEdges& ranked, std::size_t count, std::uint64_t seed) {
+// Candidates with many exact ties, so the edge-index tie break matters; edges descending, so
+// the ranking must restore edge order itself. The data must outlive the ranking.
+struct Candidates {
+  std::vector<double> distances;
+  std::vector<std::uint32_t> edges;
+};
+
+Candidates makeCandidates(std::size_t count, std::uint64_t seed) {
   SplitMix64 rng(seed);
-  ranked.reset(count);
+  Candidates c;
   for (std::size_t i = 0; i < count; ++i) {
-    ranked.candidates()[i] = {static_cast<double>(rng.uniformInt(0, 40)), static_cast<std::uint32_t>(count - i)};
+    c.distances.push_back(static_cast<double>(rng.uniformInt(0, 40)));
+    c.edges.push_back(static_cast<std::uint32_t>(count - i));
   }
+  return c;
 }
 
+void fill(RankedEdges& ranked, const Candidates& c) { ranked.assign(c.distances.data(), c.edges.data(), c.edges.size()); }
+
 std::vector<RankedCandidate> fullySorted(std::size_t count, std::uint64_t seed) {
+  const Candidates c = makeCandidates(count, seed);
   RankedEdges ranked;
-  fill(ranked, count, seed);
+  fill(ranked, c);
   ranked.sortAll();
   std::vector<RankedCandidate> sorted;
   for (std::size_t k = 0; k < count; ++k) sorted.push_back(ranked.rank(k));
@@ -28,16 +39,18 @@ std::vector<RankedCandidate> fullySorted(std::size_t count, std::uint64_t seed) 
 TEST(RankedEdgesTest, StridedRanksMatchTheFullSort) {
   const std::vector<RankedCandidate> sorted = fullySorted(1000, 9);
   for (std::size_t stride : {1u, 7u, 50u}) {
+    const Candidates c = makeCandidates(1000, 9);
     RankedEdges lazy;
-    fill(lazy, 1000, 9);
+    fill(lazy, c);
     for (std::size_t k = 0; k < 1000; k += stride) EXPECT_EQ(lazy.rank(k), sorted[k]) << "rank " << k;
   }
 }
 
 TEST(RankedEdgesTest, RanksAskedInAnyOrderMatchTheFullSort) {
   const std::vector<RankedCandidate> sorted = fullySorted(500, 4);
+  const Candidates c = makeCandidates(500, 4);
   RankedEdges lazy;
-  fill(lazy, 500, 4);
+  fill(lazy, c);
   SplitMix64 rng(11);
   for (int query = 0; query < 2000; ++query) {
     const auto k = static_cast<std::size_t>(rng.uniformInt(0, 499));
@@ -46,19 +59,21 @@ TEST(RankedEdgesTest, RanksAskedInAnyOrderMatchTheFullSort) {
 }
 
 TEST(RankedEdgesTest, TiesAreBrokenByEdgeIndex) {
+  const std::vector<double> distances = {1.0, 1.0, 1.0};
+  const std::vector<std::uint32_t> edges = {9, 2, 5};
   RankedEdges ranked;
-  ranked.reset(3);
-  ranked.candidates() = {{1.0, 9}, {1.0, 2}, {1.0, 5}};
+  ranked.assign(distances.data(), edges.data(), 3);
   EXPECT_EQ(ranked.rank(0).edge, 2u);
   EXPECT_EQ(ranked.rank(2).edge, 9u);
   EXPECT_EQ(ranked.rank(1).edge, 5u);
 }
 
 TEST(RankedEdgesTest, ResetStartsAFreshRanking) {
+  const Candidates first = makeCandidates(100, 1), second = makeCandidates(100, 2);
   RankedEdges ranked;
-  fill(ranked, 100, 1);
+  fill(ranked, first);
   ranked.sortAll();
-  fill(ranked, 100, 2);
+  fill(ranked, second);
   EXPECT_EQ(ranked.rank(0), fullySorted(100, 2)[0]);
   EXPECT_EQ(ranked.rank(99), fullySorted(100, 2)[99]);
 }
@@ -69,20 +84,14 @@ TEST(RankedEdgesTest, ResetStartsAFreshRanking) {
 namespace bboe {
 namespace {
 
-TEST(RankedEdgesTest, AssignRanksLikeFillingCandidates) {
-  SplitMix64 rng(21);
-  std::vector<double> distances(800);
-  std::vector<std::uint32_t> edges(800);
-  for (std::size_t i = 0; i < distances.size(); ++i) {
-    distances[i] = static_cast<double>(rng.uniformInt(0, 60));
-    edges[i] = static_cast<std::uint32_t>(3 * i + 1);
-  }
-  RankedEdges filled, assigned;
-  filled.reset(distances.size());
-  for (std::size_t i = 0; i < distances.size(); ++i) filled.candidates()[i] = {distances[i], edges[i]};
-  assigned.assign(distances.data(), edges.data(), distances.size());
-  filled.sortAll();
-  for (std::size_t k : {0u, 1u, 37u, 400u, 799u}) EXPECT_EQ(assigned.rank(k), filled.rank(k)) << "rank " << k;
+TEST(RankedEdgesTest, NullEdgesMeanPositions) {
+  const std::vector<double> distances = {4.0, 1.0, 9.0, 1.0};
+  RankedEdges ranked;
+  ranked.assign(distances.data(), nullptr, distances.size());
+  EXPECT_EQ(ranked.rank(0), (RankedCandidate{1.0, 1}));
+  EXPECT_EQ(ranked.rank(1), (RankedCandidate{1.0, 3}));
+  EXPECT_EQ(ranked.rank(3), (RankedCandidate{9.0, 2}));
+  EXPECT_EQ(ranked.at(0), (RankedCandidate{4.0, 0}));
 }
 
 }  // namespace

@@ -91,7 +91,9 @@ void BM_RankNear(benchmark::State& state) {
 BENCHMARK(BM_RankNear<false>)->Name("BM_RankNearBestLazy")->DenseRange(0, 2);
 BENCHMARK(BM_RankNear<true>)->Name("BM_RankNearFullSort")->DenseRange(0, 2);
 
-void BM_DistancesOnly(benchmark::State& state) {
+// Distances to a target over all 10 000 diff_drive edges, with the ranking keys and rank 0
+// built in the same pass (BundleQuery::rankNearEdges).
+void BM_DistancesAndKeys(benchmark::State& state) {
   const auto system = testing::builtinSystem("diff_drive");
   const BundleQuery query(bundleOf("diff_drive"), *system);
   BundleQueryWorkspace ws;
@@ -101,7 +103,7 @@ void BM_DistancesOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(query.rankNearEdges(x, target, 0.0, EdgeDirection::kForward, ws));
   state.SetItemsProcessed(state.iterations() * 10000);
 }
-BENCHMARK(BM_DistancesOnly);
+BENCHMARK(BM_DistancesAndKeys);
 
 // One edge applied in a cluttered world: placed float check (diff_drive) or re-integration.
 void BM_ExtendInClutter(benchmark::State& state) {

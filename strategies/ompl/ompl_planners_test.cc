@@ -108,32 +108,22 @@ TEST_F(OmplTest, GoalIsOurGoalRegion) {
   }
 }
 
-// registerBuiltinPlanners, not builtinPlanners(): bboe_planning and bboe_strategies are two
-// static libraries that need each other, and only a direct reference pulls in the built-ins.
-const PlannerRegistry& planners() {
-  static const PlannerRegistry registry = [] {
-    PlannerRegistry r;
-    registerBuiltinPlanners(r);
-    return r;
-  }();
-  return registry;
-}
 
 TEST_F(OmplTest, BuiltinsDeclareOmplDefaults) {
   for (const char* name : {"ompl.rrt", "ompl.sst", "ompl.kpiece1", "ompl.pdst", "ompl.est"})
-    EXPECT_NE(planners().find(name), nullptr) << name;
-  EXPECT_EQ(planners().make("ompl.rrt")->params().values()["goal_bias"], 0.05);
-  const nlohmann::json sst = planners().make("ompl.sst")->params().values();
+    EXPECT_NE(builtinPlanners().find(name), nullptr) << name;
+  EXPECT_EQ(builtinPlanners().make("ompl.rrt")->params().values()["goal_bias"], 0.05);
+  const nlohmann::json sst = builtinPlanners().make("ompl.sst")->params().values();
   EXPECT_EQ(sst["selection_radius"], 0.2);
   EXPECT_EQ(sst["pruning_radius"], 0.1);
-  EXPECT_EQ(planners().make("ompl.kpiece1")->params().values()["border_fraction"], 0.8);
+  EXPECT_EQ(builtinPlanners().make("ompl.kpiece1")->params().values()["border_fraction"], 0.8);
 }
 
 class SolvesEasy : public OmplTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(SolvesEasy, SeedsOneToTenSolveAndValidate) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const std::unique_ptr<Planner> planner = planners().make(GetParam());
+    const std::unique_ptr<Planner> planner = builtinPlanners().make(GetParam());
     PlanningProblem problem;
     problem.scenario = &easy();
     problem.seed = seed;

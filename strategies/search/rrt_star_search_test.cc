@@ -31,13 +31,8 @@ goal_tolerance:
   position: 0.5
 )";
 
-// Through the registration (registerBuiltinPlanners directly: bboe_planning's builtinPlanners()
-// would need bboe_strategies again after it on the static link line).
-std::unique_ptr<Planner> makeRrtStar() {
-  PlannerRegistry registry;
-  registerBuiltinPlanners(registry);
-  return registry.make("rrt_star");
-}
+// Through the registration, as `bboe plan --planner rrt_star` makes it.
+std::unique_ptr<Planner> makeRrtStar() { return builtinPlanners().make("rrt_star"); }
 
 class RrtStarTest : public ::testing::Test {
  protected:

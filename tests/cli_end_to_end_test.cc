@@ -94,6 +94,8 @@ TEST_F(Cli, BadPlannerInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--param", "k_bias=1.5", "--out", solution.string()}), 2);
   EXPECT_NE(output().find("k_bias"), std::string::npos) << output();
   EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--param", "no_such_param=1", "--out", solution.string()}), 2);
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--time-limit", "nan", "--out", solution.string()}), 2);
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--time-limit", "-1", "--out", solution.string()}), 2);
   EXPECT_FALSE(fs::exists(solution));
 }
 

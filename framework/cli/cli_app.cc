@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -20,6 +21,18 @@ std::function<void()> guarded(CliContext& ctx, std::function<int()> body) {
       ctx.exit_code = 2;
     }
   };
+}
+
+CLI::Validator finitePositive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value <= 0.0) {
+          return "must be a finite number > 0, got " + text;
+        }
+        return "";
+      },
+      "FINITE > 0");
 }
 
 int runCli(int argc, char** argv) {

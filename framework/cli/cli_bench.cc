@@ -75,7 +75,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx) {
   cmd->add_option("scenarios", args->scenarios, "Scenario YAML files")->required();
   cmd->add_option("--planner", args->planners, "Planner names (repeatable; default bboe)");
   cmd->add_option("--seeds", args->seeds, "Seeds 1..N per planner and scenario")->check(CLI::PositiveNumber);
-  cmd->add_option("--time-limit", args->time_limit_s, "Budget per run, seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", args->time_limit_s, "Budget per run, seconds")->check(finitePositive());
   cmd->callback(guarded(ctx, [args, &ctx] { return runBench(*args, ctx); }));
 }
 

@@ -16,6 +16,9 @@ struct CliContext {
   int exit_code = 0;
 };
 
+// A finite number > 0: CLI::PositiveNumber lets NaN and infinity through.
+CLI::Validator finitePositive();
+
 // Wraps a command body: InputError becomes "error: <file>: <field>: <message>" and exit 2.
 std::function<void()> guarded(CliContext& ctx, std::function<int()> body);
 

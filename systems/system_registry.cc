@@ -56,7 +56,8 @@ const SystemEntry& SystemRegistry::require(const std::string& name_or_alias) con
   if (const SystemEntry* entry = find(name_or_alias)) return *entry;
   std::string known;
   for (const SystemEntry& entry : entries_) known += (known.empty() ? "" : ", ") + entry.name;
-  throw InputError("", "system", fmt::format("unknown system '{}' (known: {})", name_or_alias, known));
+  // Only command-line options name systems outside a file (scenarios check theirs themselves).
+  throw InputError("--system", "system", fmt::format("unknown system '{}' (known: {})", name_or_alias, known));
 }
 
 std::shared_ptr<const System> SystemRegistry::makeDefault(const std::string& name_or_alias) const {

@@ -79,7 +79,7 @@ class BidirectionalSearch final : public TreeSearch {
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
       run.stats.iterations = k;
       const double v_rev = reverse.size();
-      const double r_k = std::min(run.system.stateDim() > 0 ? o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)) : 0.0, o_.delta_hr);
+      const double r_k = std::min(o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)), o_.delta_hr);
 
       // Reverse search (lines 7-14).
       {

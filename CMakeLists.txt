@@ -21,8 +21,10 @@ include(third_party_configs/bboe_helpers.cmake)
 include_directories(${PROJECT_SOURCE_DIR})
 
 if(BBOE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr is off: CGAL's arrangement (obstacle union area) downcasts its DCEL records from base
+  # to derived types by design, which the vptr check reports inside CGAL's own headers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 add_compile_options(-Wall -Wextra)
 # CGAL asks for this with GCC to keep its exact predicates correct.

@@ -26,10 +26,14 @@ PlanResult plan(const std::string& name, std::uint64_t seed, const Termination& 
 
 class SolvesEasy : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
+// Success must not depend on the machine's speed (a sanitizer build runs ~10x slower), so the
+// budget that binds is iterations; release builds finish every seed in well under 10 s.
+constexpr std::uint64_t kIterationBudget = 200000;
+
 TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
   const auto& [name, seeds] = GetParam();
   for (int seed = 1; seed <= seeds; ++seed) {
-    const PlanResult result = plan(name, seed, Termination(10.0));
+    const PlanResult result = plan(name, seed, Termination(600.0, kIterationBudget));
     ASSERT_TRUE(result.solution.solved) << name << " seed " << seed;
     const ValidationReport report = validateSolution(easy(), result.solution);
     EXPECT_TRUE(report.valid) << name << " seed " << seed << ": " << report.verdict;

@@ -48,6 +48,7 @@ class ByteReader {
   void readArray(std::vector<T>& out, std::size_t count, const char* field) {
     if (count > (end_ - pos_) / sizeof(T)) truncated(field);
     out.resize(count);
+    if (count == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(out.data(), take(count * sizeof(T), field), count * sizeof(T));
   }
 

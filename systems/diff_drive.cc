@@ -15,23 +15,11 @@ namespace embedded {
 extern const std::string_view kDiffDriveModelYaml;
 }
 
-DiffDrive::DiffDrive(SystemDescription description, BoxBody body) : System(std::move(description)), body_(body) {}
-
 void DiffDrive::derivative(const State& x, const Control& u, State& x_dot) const {
   x_dot.resize(3);
   x_dot[0] = u[0] * std::cos(x[2]);
   x_dot[1] = u[0] * std::sin(x[2]);
   x_dot[2] = u[1];
-}
-
-void DiffDrive::footprint(const State& x, Footprint& out, double inflation) const {
-  out.bodies.resize(1);
-  placeOrientedBox(out.bodies[0], x[0], x[1], x[2], body_.length, body_.width, inflation);
-}
-
-void DiffDrive::hashExtraParameters(std::uint64_t& hash) const {
-  hashDouble(hash, body_.length);
-  hashDouble(hash, body_.width);
 }
 
 namespace {

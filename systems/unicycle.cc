@@ -15,8 +15,6 @@ namespace embedded {
 extern const std::string_view kUnicycleModelYaml;
 }
 
-Unicycle::Unicycle(SystemDescription description, BoxBody body) : System(std::move(description)), body_(body) {}
-
 void Unicycle::derivative(const State& x, const Control& u, State& x_dot) const {
   x_dot.resize(5);
   x_dot[0] = x[3] * std::cos(x[2]);
@@ -29,16 +27,6 @@ void Unicycle::derivative(const State& x, const Control& u, State& x_dot) const 
 void Unicycle::nonPoseCoordinates(const State& x, double* out) const {
   out[0] = x[3];
   out[1] = x[4];
-}
-
-void Unicycle::footprint(const State& x, Footprint& out, double inflation) const {
-  out.bodies.resize(1);
-  placeOrientedBox(out.bodies[0], x[0], x[1], x[2], body_.length, body_.width, inflation);
-}
-
-void Unicycle::hashExtraParameters(std::uint64_t& hash) const {
-  hashDouble(hash, body_.length);
-  hashDouble(hash, body_.width);
 }
 
 namespace {

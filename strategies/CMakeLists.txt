@@ -13,6 +13,7 @@ add_library(bboe_strategies STATIC
   search/rrt_star_search.cc
   bundle_extender.cc
   monte_carlo_extender.cc
+  checked_motion.cc
   register_builtins.cc
 )
 target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems)

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "framework/world/state_validity_checker.h"
+#include "strategies/checked_motion.h"
 
 namespace bboe {
 namespace {
@@ -24,27 +25,12 @@ class MonteCarloExtender final : public Extender {
         for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
       }
       const int steps = system_.minEdgeSteps() + static_cast<int>(rng.uniformIndex(system_.maxEdgeSteps() - system_.minEdgeSteps() + 1));
-      ++stats.propagation_attempts;
-      State x = node;
-      double length = 0.0;
-      bool valid = true;
-      for (int s = 0; s < steps && valid; ++s) {
-        State next;
-        {
-          PhaseTimer t(stats.phases.propagation_s);
-          next = system_.stepBy(x, u, h);
-          length += System::positionDistance(x, next);
-        }
-        PhaseTimer t(stats.phases.collision_s);
-        ++stats.collision_checks;
-        valid = checker_.isValid(next, ws_);
-        x = next;
-      }
-      if (!valid) continue;
-      const double d = system_.distance(x, target);
+      std::optional<Expansion> motion = integrateChecked(checker_, ws_, node, u, steps, h, stats);
+      if (!motion) continue;
+      const double d = system_.distance(motion->new_state, target);
       if (d < best_distance) {
         best_distance = d;
-        best = Expansion{x, u, steps, length};
+        best = std::move(motion);
       }
     }
     return best;

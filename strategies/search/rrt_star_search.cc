@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "framework/world/state_validity_checker.h"
+#include "strategies/checked_motion.h"
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
 
@@ -220,21 +221,7 @@ class RrtStarSearch::Growth {
 
   // The node's own motion (control and duration) integrated from x instead of its parent.
   std::optional<Expansion> replay(const State& x, const TreeNode& original) {
-    ++run_.stats.propagation_attempts;
-    Expansion m{x, original.control, original.steps, 0.0};
-    for (int s = 0; s < original.steps; ++s) {
-      State next;
-      {
-        PhaseTimer t(run_.stats.phases.propagation_s);
-        next = run_.system.step(m.new_state, m.control);
-        m.length += System::positionDistance(m.new_state, next);
-      }
-      PhaseTimer t(run_.stats.phases.collision_s);
-      ++run_.stats.collision_checks;
-      if (!checker_.isValid(next, ws_)) return std::nullopt;
-      m.new_state = next;
-    }
-    return m;
+    return integrateChecked(checker_, ws_, x, original.control, original.steps, run_.system.dt(), run_.stats);
   }
 
   // A connection's cost from `from` can be no lower than this: a motion is at least as long as

@@ -9,12 +9,13 @@ namespace bboe {
 namespace {
 
 // beta_near of one expansion over a BundleQueryWorkspace: ranked when the role's strategy
-// ranks, plain near edges otherwise.
+// ranks, plain near edges otherwise. TryEdge is the caller's callable, held by reference: no
+// allocation per expansion.
+template <class TryEdge>
 class BundleCandidates final : public EdgeCandidates {
  public:
-  BundleCandidates(BundleQueryWorkspace& ws, bool ranked, double& selection_time,
-                   std::function<std::optional<Expansion>(std::uint32_t)> try_edge)
-      : ws_(ws), ranked_(ranked), selection_time_(selection_time), try_edge_(std::move(try_edge)) {}
+  BundleCandidates(BundleQueryWorkspace& ws, bool ranked, double& selection_time, TryEdge& try_edge)
+      : ws_(ws), ranked_(ranked), selection_time_(selection_time), try_edge_(try_edge) {}
 
   int size() const override { return static_cast<int>(ranked_ ? ws_.ranked.size() : ws_.near.size()); }
   Candidate ranked(int k) override {
@@ -33,7 +34,7 @@ class BundleCandidates final : public EdgeCandidates {
   BundleQueryWorkspace& ws_;
   bool ranked_;
   double& selection_time_;
-  std::function<std::optional<Expansion>(std::uint32_t)> try_edge_;
+  TryEdge& try_edge_;
 };
 
 class BundleExtender final : public Extender {
@@ -69,7 +70,8 @@ class BundleExtender final : public Extender {
       if (ranks) query_.rankNearEdges(node, target, options_.theta, edge_direction, ws_);
       else query_.nearEdges(node, options_.theta, edge_direction, ws_);
     }
-    BundleCandidates candidates(ws_, ranks, stats.phases.selection_s, [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); });
+    auto try_edge = [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); };
+    BundleCandidates candidates(ws_, ranks, stats.phases.selection_s, try_edge);
     return selection->select(candidates, rng);
   }
 

@@ -34,6 +34,7 @@ CREATE TABLE IF NOT EXISTS runs
    validated BOOLEAN, verdict TEXT, solution_file TEXT,
    travel_time_before REAL, travel_time_after REAL, path_length_before REAL, path_length_after REAL,
    max_acceleration_before REAL, max_acceleration_after REAL, smoothing_solve_time REAL, smoothed BOOLEAN,
+   setup_time REAL,
    FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
    FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
 CREATE TABLE IF NOT EXISTS progress
@@ -80,6 +81,12 @@ ResultsDatabase::ResultsDatabase(const std::string& dir)
 void ResultsDatabase::createSchema() {
   SqliteTransaction transaction(connection_);
   connection_.execute(kSchema);
+  // Databases written before setup_time existed gain the column, so their sweeps resume.
+  bool has_setup_time = false;
+  for (SqliteStatement columns = connection_.prepare("PRAGMA table_info(runs)"); columns.step();) {
+    has_setup_time = has_setup_time || columns.text(1) == "setup_time";
+  }
+  if (!has_setup_time) connection_.execute("ALTER TABLE runs ADD COLUMN setup_time REAL");
   SqliteStatement insert = connection_.prepare("INSERT OR IGNORE INTO enums (name, value, description) VALUES ('status', ?, ?)");
   for (std::size_t v = 0; v < kRunStatusNames.size(); ++v) {
     insert.bind(1, static_cast<std::int64_t>(v)).bind(2, std::string(kRunStatusNames[v])).run();
@@ -170,8 +177,8 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       "solution_segments, graph_states, run_key, trial, seed, time_to_first_solution, cost, iterations, propagation_attempts, "
       "collision_checks, forward_tree_size, reverse_tree_size, time_nearest_neighbour, time_selection, time_propagation, "
       "time_collision, validated, verdict, solution_file, travel_time_before, travel_time_after, path_length_before, "
-      "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed) "
-      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed, setup_time) "
+      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const auto as_int = [](auto v) { return static_cast<std::int64_t>(v); };
   insert.bind(1, experiment_ids_.at(outcome.spec.scenario_index))
       .bind(2, config_ids_.at(outcome.spec.config_index))
@@ -212,7 +219,8 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       .bind(31, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_before); }))
       .bind(32, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_after); }))
       .bind(33, smoothed([](const SmoothingReport& r) { return r.solve_time_s; }))
-      .bind(34, smoothed([](const SmoothingReport& r) { return r.smoothed ? 1.0 : 0.0; }));
+      .bind(34, smoothed([](const SmoothingReport& r) { return r.smoothed ? 1.0 : 0.0; }))
+      .bind(35, solution.setup_time_s);
   insert.run();
   const std::int64_t run_id = connection_.lastInsertId();
   SqliteStatement progress = connection_.prepare("INSERT OR IGNORE INTO progress (runid, time, best_cost) VALUES (?, ?, ?)");

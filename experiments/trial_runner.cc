@@ -23,7 +23,7 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
       PlanningProblem problem;
       problem.scenario = &scenario;
       problem.seed = spec.seed;
-      result = planner->solve(problem, Termination(manifest.time_limit_s, manifest.max_iterations));
+      result = setupAndSolve(*planner, problem, manifest.time_limit_s, manifest.max_iterations);
     }
     outcome.statistics = std::move(result.statistics);
     outcome.solution = std::move(result.solution);

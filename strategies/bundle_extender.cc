@@ -8,33 +8,38 @@
 namespace bboe {
 namespace {
 
-// beta_near of one expansion over a BundleQueryWorkspace: ranked when the role's strategy
-// ranks, plain near edges otherwise. TryEdge is the caller's callable, held by reference: no
-// allocation per expansion.
+// beta_near of one expansion, ranked by the bundle query only as far as the strategy asks.
+// TryEdge is the caller's callable, held by reference: no allocation per expansion.
 template <class TryEdge>
 class BundleCandidates final : public EdgeCandidates {
  public:
-  BundleCandidates(BundleQueryWorkspace& ws, bool ranked, double& selection_time, TryEdge& try_edge)
-      : ws_(ws), ranked_(ranked), selection_time_(selection_time), try_edge_(try_edge) {}
+  BundleCandidates(const BundleQuery& query, BundleQueryWorkspace& ws, PlannerStatistics& stats, TryEdge& try_edge)
+      : query_(query), ws_(ws), stats_(stats), try_edge_(try_edge) {}
 
-  int size() const override { return static_cast<int>(ranked_ ? ws_.ranked.size() : ws_.near.size()); }
+  int size() const override { return static_cast<int>(query_.candidateCount(ws_)); }
   Candidate ranked(int k) override {
-    PhaseTimer t(selection_time_);  // ranking beyond rank 0 sorts: part of selection
-    const RankedCandidate c = ws_.ranked.rank(k);
+    PhaseTimer t(stats_.phases.selection_s);
+    const RankedCandidate c = query_.rank(static_cast<std::size_t>(k), ws_);
+    last_rank_ = k;
     return {c.edge, c.squared_distance};
   }
   Candidate at(int i) const override {
-    if (!ranked_) return {ws_.near[i], 0.0};
-    const RankedCandidate c = ws_.ranked.at(i);
+    const RankedCandidate c = query_.at(static_cast<std::size_t>(i), ws_);
     return {c.edge, c.squared_distance};
   }
-  std::optional<Expansion> tryEdge(std::uint32_t edge) override { return try_edge_(edge); }
+  std::optional<Expansion> tryEdge(std::uint32_t edge) override {
+    std::optional<Expansion> e = try_edge_(edge);
+    if (last_rank_ == 0) ++(e ? stats_.first_rank_successes : stats_.rank0_failures);
+    last_rank_ = -1;
+    return e;
+  }
 
  private:
+  const BundleQuery& query_;
   BundleQueryWorkspace& ws_;
-  bool ranked_;
-  double& selection_time_;
+  PlannerStatistics& stats_;
   TryEdge& try_edge_;
+  int last_rank_ = -1;
 };
 
 class BundleExtender final : public Extender {
@@ -46,32 +51,28 @@ class BundleExtender final : public Extender {
         bundle_(bundle),
         query_(bundle, system_),
         propagator_(system_, bundle, scenario.world) {
-    const SelectionOptions selection{.skip_n = options.skip_n, .best_of_k = options.best_of_k};
+    const SelectionOptions selection{.skip_n = options.skip_n, .ranks_m = options.ranks_m, .best_of_k = options.best_of_k};
     explore_ = makeEdgeSelection(roles.explore, selection);
     exploit_ = makeEdgeSelection(roles.exploit, selection);
     exploit_alternative_ = makeEdgeSelection(roles.exploit_alternative, selection);
     random_ = makeEdgeSelection(roles.random, selection);
-    random_ranks_ = roles.random != "random_single";
   }
 
   std::optional<Expansion> extend(const State& node, const State& target, TreeDirection direction, ExtendRole role,
                                   Rng& rng, PlannerStatistics& stats) override {
     const EdgeSelection* selection = explore_.get();
-    bool ranks = true;
     if (role == ExtendRole::kExploit) {
       selection = drawBiased(options_.k_bias, rng) ? exploit_.get() : exploit_alternative_.get();
     } else if (role == ExtendRole::kRandom) {
       selection = random_.get();
-      ranks = random_ranks_;  // Alg. 3 needs no ranking: skip the distance pass
     }
     const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
     {
       PhaseTimer t(stats.phases.selection_s);
-      if (ranks) query_.rankNearEdges(node, target, options_.theta, edge_direction, ws_);
-      else query_.nearEdges(node, options_.theta, edge_direction, ws_);
+      query_.beginRanking(node, target, options_.theta, edge_direction, ws_);
     }
     auto try_edge = [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); };
-    BundleCandidates candidates(ws_, ranks, stats.phases.selection_s, try_edge);
+    BundleCandidates candidates(query_, ws_, stats, try_edge);
     return selection->select(candidates, rng);
   }
 
@@ -108,7 +109,6 @@ class BundleExtender final : public Extender {
   BundleQueryWorkspace ws_;
   ValidityWorkspace validity_ws_;
   std::unique_ptr<EdgeSelection> explore_, exploit_, exploit_alternative_, random_;
-  bool random_ranks_ = false;
 };
 
 class BundleExtenderFactory final : public ExtenderFactory {
@@ -118,16 +118,25 @@ class BundleExtenderFactory final : public ExtenderFactory {
   void declareParams(ParamSet& params) override {
     params.declare("k_bias", &options_.k_bias, 0.0, 1.0, "probability of beta_biased over beta_random when exploiting");
     params.declare("N", &options_.skip_n, 1, 1000000, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N");
+    params.declare("M", &options_.ranks_m, 0, 1000000,
+                   "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
     params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
   }
 
+  // The default bundle is loaded (or generated) once per process; its indexes are built with it.
+  void prepare(const PlanningProblem& problem) const override { bundleOf(problem); }
+
   std::unique_ptr<Extender> make(const PlanningProblem& problem) const override {
-    const EdgeBundle& bundle = problem.bundle ? *problem.bundle : defaultBundle(*problem.scenario->system);
+    const EdgeBundle& bundle = bundleOf(problem);
     return std::make_unique<BundleExtender>(options_, roles_, bundle, *problem.scenario);
   }
 
  private:
+  static const EdgeBundle& bundleOf(const PlanningProblem& problem) {
+    return problem.bundle ? *problem.bundle : defaultBundle(*problem.scenario->system);
+  }
+
   BundleRoles roles_;
   BundleExtenderOptions options_;
 };

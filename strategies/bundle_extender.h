@@ -21,6 +21,7 @@ struct BundleRoles {
 struct BundleExtenderOptions {
   double k_bias = 0.85;
   int skip_n = 500;
+  int ranks_m = 0;  // 0: M = |near| / N (the paper's rule)
   int best_of_k = 100;
   double theta = 0.1;  // beta_near radius over the non-pose coordinates
 };

@@ -33,6 +33,8 @@ class ExtenderFactory {
  public:
   virtual ~ExtenderFactory() = default;
   virtual void declareParams(ParamSet& params) = 0;
+  // Planner::setup: work that reads only the problem's bundle and system.
+  virtual void prepare(const PlanningProblem&) const {}
   virtual std::unique_ptr<Extender> make(const PlanningProblem& problem) const = 0;
 };
 

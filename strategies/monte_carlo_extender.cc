@@ -19,11 +19,9 @@ class MonteCarloExtender final : public Extender {
     double best_distance = std::numeric_limits<double>::infinity();
     const double h = direction == TreeDirection::kForward ? system_.dt() : -system_.dt();
     for (int k = 0; k < options_.propagations; ++k) {
+      // Drawing a control costs a few random numbers: untimed, like the tree bookkeeping.
       Control u(system_.controlDim());
-      {
-        PhaseTimer t(stats.phases.selection_s);
-        for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
-      }
+      for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
       const int steps = system_.minEdgeSteps() + static_cast<int>(rng.uniformIndex(system_.maxEdgeSteps() - system_.minEdgeSteps() + 1));
       std::optional<Expansion> motion = integrateChecked(checker_, ws_, node, u, steps, h, stats);
       if (!motion) continue;

@@ -41,23 +41,84 @@ void BundleQuery::nearEdges(const State& x, double theta, EdgeDirection directio
 
 RankedEdges& BundleQuery::rankNearEdges(const State& x, const State& target, double theta, EdgeDirection direction,
                                         BundleQueryWorkspace& ws) const {
-  const int dim = system_->stateDim();
-  std::array<const double*, kMaxStateDim> columns{};
-  for (int c = 0; c < dim; ++c) {
-    columns[c] = direction == EdgeDirection::kForward ? bundle_->endColumn(c) : bundle_->startInEndFrameColumn(c);
-  }
-  State local_target = system_->inverseTransform(target, System::poseOf(x));
-  for (int c : system_->angleIndices()) local_target[c] = wrapAngle(local_target[c]);
-
-  const bool every_edge = bundle_->nonPoseDim() == 0;
-  if (!every_edge) nearEdges(x, theta, direction, ws);
-  const std::size_t count = every_edge ? bundle_->size() : ws.near.size();
-  ws.squared_distances.resize(count);
-  squaredDistances(columns.data(), local_target, every_edge ? nullptr : ws.near.data(), count,
-                   ws.squared_distances.data());
-
-  ws.ranked.assign(ws.squared_distances.data(), every_edge ? nullptr : ws.near.data(), count);
+  beginRanking(x, target, theta, direction, ws);
+  computeAllDistances(ws);
   return ws.ranked;
+}
+
+void BundleQuery::beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
+                               BundleQueryWorkspace& ws) const {
+  ws.direction = direction;
+  ws.local_target = system_->inverseTransform(target, System::poseOf(x));
+  for (int c : system_->angleIndices()) ws.local_target[c] = wrapAngle(ws.local_target[c]);
+  ws.every_edge = bundle_->nonPoseDim() == 0;
+  if (!ws.every_edge) nearEdges(x, theta, direction, ws);
+  ws.distances_ready = false;
+}
+
+void BundleQuery::computeAllDistances(BundleQueryWorkspace& ws) const {
+  if (ws.distances_ready) return;
+  std::array<const double*, kMaxStateDim> columns{};
+  for (int c = 0; c < system_->stateDim(); ++c) columns[c] = column(ws.direction, c);
+  const std::size_t count = candidateCount(ws);
+  ws.squared_distances.resize(count);
+  squaredDistances(columns.data(), ws.local_target, ws.every_edge ? nullptr : ws.near.data(), count,
+                   ws.squared_distances.data());
+  ws.ranked.assign(ws.squared_distances.data(), ws.every_edge ? nullptr : ws.near.data(), count);
+  ws.distances_ready = true;
+}
+
+RankedCandidate BundleQuery::rank(std::size_t k, BundleQueryWorkspace& ws) const {
+  if (k == 0 && !ws.distances_ready) {
+    if (auto best = indexedRankZero(ws)) return *best;
+  }
+  computeAllDistances(ws);
+  return ws.ranked.rank(k);
+}
+
+RankedCandidate BundleQuery::at(std::size_t i, const BundleQueryWorkspace& ws) const {
+  const auto edge = ws.every_edge ? static_cast<std::uint32_t>(i) : ws.near[i];
+  return {squaredDistance(edge, ws.direction, ws.local_target), edge};
+}
+
+std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace& ws) const {
+  const PoseRankIndex* index =
+      ws.direction == EdgeDirection::kForward ? bundle_->forwardRankIndex() : bundle_->backwardRankIndex();
+  if (index == nullptr || !ws.every_edge) return std::nullopt;
+  // A few neighbours per yaw image, so that ties after rounding to float are seen.
+  constexpr std::size_t kNeighbours = 4;
+  ws.pose_matches.clear();
+  double bound = 0.0;
+  const double target[3] = {ws.local_target[0], ws.local_target[1], ws.local_target[2]};
+  index->nearest(target, kNeighbours, ws.pose_matches, bound);
+  if (ws.pose_matches.empty()) return std::nullopt;
+  std::uint64_t best_key = ~std::uint64_t{0};
+  double best_distance = 0.0;
+  for (const PoseIndexMatch& m : ws.pose_matches) {
+    const double d = squaredDistance(m.edge, ws.direction, ws.local_target);
+    const std::uint64_t key = rankingKey(d, m.edge);
+    if (key < best_key) {
+      best_key = key;
+      best_distance = d;
+    }
+  }
+  // Every edge outside the matches is at least `bound` away (up to the tree's rounding, far
+  // below the margin), so its float key is larger unless the bound rounds to the same float.
+  constexpr double kMargin = 1.0 - 1e-9;
+  if (!(rankingKey(best_distance, 0) >> 32 < rankingKey(bound * kMargin, 0) >> 32)) return std::nullopt;
+  return RankedCandidate{best_distance, static_cast<std::uint32_t>(best_key & 0xFFFFFFFFu)};
+}
+
+double BundleQuery::squaredDistance(std::uint32_t edge, EdgeDirection direction, const State& local_target) const {
+  const State& weights = system_->distanceWeights();
+  double out = 0.0;
+  for (int c = 0; c < system_->stateDim(); ++c) {
+    const double v = column(direction, c)[edge];
+    const double t = local_target[c];
+    const double d = is_angle_[static_cast<std::size_t>(c)] ? wrappedDifference(v, t) : v - t;
+    out += weights[c] * weights[c] * d * d;
+  }
+  return out;
 }
 
 void BundleQuery::squaredDistances(const double* const* columns, const State& local_target,

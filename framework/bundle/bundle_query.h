@@ -3,9 +3,11 @@
 // and how close each one, placed there, gets to a desired state (line 2).
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "framework/bundle/edge_bundle.h"
+#include "framework/bundle/pose_rank_index.h"
 #include "framework/bundle/ranked_edges.h"
 #include "systems/system.h"
 
@@ -15,12 +17,18 @@ namespace bboe {
 // that it ends at the tree state (reverse tree).
 enum class EdgeDirection { kForward, kBackward };
 
-// Per-thread scratch memory: after warm-up no query allocates.
+// Per-thread scratch memory: after warm-up no query allocates. Also holds the expansion being
+// ranked lazily (BundleQuery::beginRanking).
 struct BundleQueryWorkspace {
   std::vector<std::uint32_t> near;
   IndexMatches index_matches;
   std::vector<double> squared_distances;
   RankedEdges ranked;
+  std::vector<PoseIndexMatch> pose_matches;
+  State local_target;
+  EdgeDirection direction = EdgeDirection::kForward;
+  bool every_edge = false;        // beta_near is the whole bundle (no non-pose coordinates)
+  bool distances_ready = false;   // ranked holds every candidate's distance
 };
 
 class BundleQuery {
@@ -43,10 +51,29 @@ class BundleQuery {
   RankedEdges& rankNearEdges(const State& x, const State& target, double theta, EdgeDirection direction,
                              BundleQueryWorkspace& ws) const;
 
+  // The same ranking, computed only as far as it is asked for: beginRanking finds beta_near
+  // and moves the target into the placement frame; rank(0) then comes from the bundle's pose
+  // index when it has one (exactly the rank 0 of rankNearEdges), and any further rank from
+  // one pass over beta_near plus a selection.
+  void beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
+                    BundleQueryWorkspace& ws) const;
+  std::size_t candidateCount(const BundleQueryWorkspace& ws) const { return ws.every_edge ? bundle_->size() : ws.near.size(); }
+  RankedCandidate rank(std::size_t k, BundleQueryWorkspace& ws) const;
+  // The i-th candidate in edge order, with its distance.
+  RankedCandidate at(std::size_t i, const BundleQueryWorkspace& ws) const;
+
  private:
   // Squared distances from the frame-local target to the edges in ws.near (or to all edges).
   void squaredDistances(const double* const* columns, const State& local_target, const std::uint32_t* subset,
                         std::size_t count, double* out) const;
+  // One edge's distance, bit for bit what squaredDistances computes for it.
+  double squaredDistance(std::uint32_t edge, EdgeDirection direction, const State& local_target) const;
+  const double* column(EdgeDirection direction, int c) const {
+    return direction == EdgeDirection::kForward ? bundle_->endColumn(c) : bundle_->startInEndFrameColumn(c);
+  }
+  // Rank 0 from the pose index; nullopt when the index cannot prove it (then: a full pass).
+  std::optional<RankedCandidate> indexedRankZero(BundleQueryWorkspace& ws) const;
+  void computeAllDistances(BundleQueryWorkspace& ws) const;
 
   const EdgeBundle* bundle_;
   const System* system_;

@@ -69,6 +69,12 @@ EdgeBundle::EdgeBundle(const System& system, BundleColumns columns, const std::s
     }
     start_index_ = std::make_unique<NonPosePointIndex>(non_pose_dim_, std::move(starts));
     end_index_ = std::make_unique<NonPosePointIndex>(non_pose_dim_, std::move(ends));
+  } else if (sd == static_cast<std::size_t>(kPoseDim)) {
+    const double* weights = system.distanceWeights().data();
+    const double* ends[3] = {endColumn(0), endColumn(1), endColumn(2)};
+    const double* starts[3] = {startInEndFrameColumn(0), startInEndFrameColumn(1), startInEndFrameColumn(2)};
+    forward_rank_index_ = std::make_unique<PoseRankIndex>(ends, n, weights);
+    backward_rank_index_ = std::make_unique<PoseRankIndex>(starts, n, weights);
   }
 }
 
@@ -108,6 +114,9 @@ std::size_t EdgeBundle::memoryBytes() const {
   // Points plus the tree's index permutation and roughly one node per 8 points (leaf size 16).
   for (const auto* index : {start_index_.get(), end_index_.get()}) {
     if (index) bytes += index->size() * (index->dim() * sizeof(double) + sizeof(std::uint32_t) + 8);
+  }
+  for (const auto* index : {forward_rank_index_.get(), backward_rank_index_.get()}) {
+    if (index) bytes += index->memoryBytes();
   }
   return bytes;
 }

@@ -13,6 +13,7 @@
 
 #include "framework/bundle/bundle_columns.h"
 #include "framework/bundle/non_pose_index.h"
+#include "framework/bundle/pose_rank_index.h"
 #include "framework/core/types.h"
 #include "systems/system.h"
 
@@ -53,6 +54,10 @@ class EdgeBundle {
   // nonPoseDim() == 0 (then every edge is near every state).
   const NonPosePointIndex* startIndex() const { return start_index_.get(); }
   const NonPosePointIndex* endIndex() const { return end_index_.get(); }
+  // KD-trees answering rank 0 over every edge's end (forward) or start in its end frame
+  // (backward); built when the state is a pose only, null otherwise.
+  const PoseRankIndex* forwardRankIndex() const { return forward_rank_index_.get(); }
+  const PoseRankIndex* backwardRankIndex() const { return backward_rank_index_.get(); }
 
   // The largest |x| or |y| of any stored trajectory state: bounds the float rounding error.
   double maxTrajectoryPositionMagnitude() const { return max_position_magnitude_; }
@@ -70,6 +75,8 @@ class EdgeBundle {
   std::vector<double> start_in_end_frame_;
   std::unique_ptr<NonPosePointIndex> start_index_;
   std::unique_ptr<NonPosePointIndex> end_index_;
+  std::unique_ptr<PoseRankIndex> forward_rank_index_;
+  std::unique_ptr<PoseRankIndex> backward_rank_index_;
   double max_position_magnitude_ = 0.0;
   int min_steps_ = 0;
   int max_steps_ = 0;

@@ -1,11 +1,22 @@
 #include "framework/bundle/ranked_edges.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <numeric>
 
 namespace bboe {
+namespace {
+
+constexpr int kBucketBits = 12;
+// The float's exponent and leading mantissa bits (the sign bit is 0 for distances).
+inline std::uint32_t bucketOf(std::uint64_t key) { return static_cast<std::uint32_t>(key >> (64 - 1 - kBucketBits)) & ((1u << kBucketBits) - 1); }
+
+}  // namespace
+
+std::uint64_t rankingKey(double squared_distance, std::uint32_t position) {
+  const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(squared_distance));
+  return (static_cast<std::uint64_t>(distance_bits) << 32) | position;
+}
 
 void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
   distances_ = squared_distances;
@@ -26,37 +37,48 @@ void RankedEdges::assign(const double* squared_distances, const std::uint32_t* e
     edges_ = sorted_edges_.data();
   }
   keys_.resize(count);
-  std::uint64_t smallest = ~std::uint64_t{0};
+  bucket_start_.assign((std::size_t{1} << kBucketBits) + 1, 0);
+  std::size_t smallest = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(distances_[i]));
-    keys_[i] = (static_cast<std::uint64_t>(distance_bits) << 32) | static_cast<std::uint32_t>(i);
-    smallest = std::min(smallest, keys_[i]);
+    keys_[i] = rankingKey(distances_[i], static_cast<std::uint32_t>(i));
+    ++bucket_start_[bucketOf(keys_[i]) + 1];
+    if (keys_[i] < keys_[smallest]) smallest = i;
   }
-  closest_ = count == 0 ? -1 : static_cast<std::ptrdiff_t>(smallest & 0xFFFFFFFFu);
+  placed_.clear();
+  bucketed_ = false;
   fully_sorted_ = false;
+  if (count > 0) {
+    std::swap(keys_[0], keys_[smallest]);  // rank 0 in place: every other key is larger
+    placed_.push_back(0);
+  }
 }
 
 RankedCandidate RankedEdges::rank(std::size_t k) {
-  if (!fully_sorted_ && k == 0) return at(static_cast<std::size_t>(closest_));
-  radixSort();
+  if (fully_sorted_) return candidateOf(keys_[k]);
+  const auto after = std::lower_bound(placed_.begin(), placed_.end(), k);
+  if (after != placed_.end() && *after == k) return candidateOf(keys_[k]);
+  if (!bucketed_) {
+    distributeIntoBuckets();
+    return rank(k);
+  }
+  // Keys between the placed ranks around k, inside k's bucket, hold exactly those ranks.
+  const auto bucket = std::upper_bound(bucket_start_.begin(), bucket_start_.end(), static_cast<std::uint32_t>(k)) - 1;
+  const std::size_t lo = std::max<std::size_t>(*bucket, after == placed_.begin() ? 0 : *(after - 1) + 1);
+  const std::size_t hi = std::min<std::size_t>(*(bucket + 1), after == placed_.end() ? count_ : *after);
+  std::nth_element(keys_.begin() + static_cast<std::ptrdiff_t>(lo), keys_.begin() + static_cast<std::ptrdiff_t>(k),
+                   keys_.begin() + static_cast<std::ptrdiff_t>(hi));
+  placed_.insert(after, k);
   return candidateOf(keys_[k]);
 }
 
-void RankedEdges::radixSort() {
-  if (fully_sorted_) return;
-  fully_sorted_ = true;
-  // keys_ is still in position order, so a stable sort on the distance bits alone (the upper
-  // 32) is a sort on the whole key.
-  const std::size_t n = keys_.size();
-  scratch_.resize(n);
-  for (int shift = 32; shift < 64; shift += 8) {
-    std::array<std::uint32_t, 257> offset{};
-    for (const std::uint64_t key : keys_) ++offset[((key >> shift) & 0xFFu) + 1];
-    if (n == 0 || offset[((keys_.front() >> shift) & 0xFFu) + 1] == n) continue;  // one shared byte
-    for (int b = 0; b < 256; ++b) offset[b + 1] += offset[b];
-    for (const std::uint64_t key : keys_) scratch_[offset[(key >> shift) & 0xFFu]++] = key;
-    keys_.swap(scratch_);
-  }
+void RankedEdges::distributeIntoBuckets() {
+  for (std::size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
+  bucket_next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+  scratch_.resize(count_);
+  for (const std::uint64_t key : keys_) scratch_[bucket_next_[bucketOf(key)]++] = key;
+  keys_.swap(scratch_);
+  placed_.clear();
+  bucketed_ = true;
 }
 
 void RankedEdges::sortAll() {

@@ -1,9 +1,11 @@
 #pragma once
 // Near edges ranked by distance to a desired state, ranked lazily: BestPropUsingEdgeBundle
-// (paper Alg. 2) asks for rank 0, then N, 2N, ... and usually stops at the first. Rank 0 is
-// one minimum scan. The first request for any other rank sorts all candidates at once with a
-// stable LSD radix sort (four byte passes), which costs less than the comparison passes of
-// repeated std::nth_element calls once a few ranks are needed (a wall in front of the target).
+// (paper Alg. 2) asks for rank 0, then N, 2N, ... Rank 0 is one minimum scan. The first other
+// rank distributes the keys into 4096 buckets by their leading float bits (exponent and four
+// mantissa bits: one pass, the histogram having been counted with the keys), which orders
+// the buckets; each rank is then one selection (std::nth_element) inside its bucket, between
+// the ranks already placed there. All M ranks of an expansion cost about two passes over the
+// keys plus M selections over a bucket each, never a full sort.
 //
 // The keys are 64-bit integers: the distance rounded to float (whose bits order like its value
 // for non-negative numbers) above the candidate's position. Candidates are kept in ascending
@@ -26,6 +28,9 @@ struct RankedCandidate {
   friend bool operator==(const RankedCandidate&, const RankedCandidate&) = default;
 };
 
+// The ranking key of a candidate: its distance rounded to float, then its position.
+std::uint64_t rankingKey(double squared_distance, std::uint32_t position);
+
 class RankedEdges {
  public:
   // Starts a new ranking of `count` candidates. `squared_distances` and `edges` (null: edges
@@ -36,8 +41,9 @@ class RankedEdges {
   std::size_t size() const { return count_; }
   bool empty() const { return count_ == 0; }
 
-  // The candidate of rank k (0: the closest): O(1) for rank 0, one O(n) sort for the first
-  // other rank, then O(1). Distances must be non-negative and not NaN.
+  // The candidate of rank k (0: the closest): O(1) for rank 0 and for ranks already asked
+  // for, otherwise one selection over the gap between the nearest placed ranks around k.
+  // Distances must be non-negative and not NaN.
   RankedCandidate rank(std::size_t k);
   // Sorts every candidate with std::sort (what the paper's SortEdges does; for comparison).
   void sortAll();
@@ -45,7 +51,6 @@ class RankedEdges {
   RankedCandidate at(std::size_t i) const { return {distances_[i], edges_ ? edges_[i] : static_cast<std::uint32_t>(i)}; }
 
  private:
-  void radixSort();
   RankedCandidate candidateOf(std::uint64_t key) const { return at(key & 0xFFFFFFFFu); }
 
   const double* distances_ = nullptr;
@@ -55,9 +60,16 @@ class RankedEdges {
   std::vector<double> sorted_distances_;
   std::vector<std::uint32_t> sorted_edges_;
   std::vector<std::uint64_t> keys_;
-  std::vector<std::uint64_t> scratch_;  // the radix sort's second buffer
-  std::ptrdiff_t closest_ = -1;         // position in keys_ of rank 0 before any sort
+  std::vector<std::uint64_t> scratch_;
+  // Counts per bucket while only counted, then the first position of each (n + 1 entries).
+  std::vector<std::uint32_t> bucket_start_;
+  std::vector<std::uint32_t> bucket_next_;
+  bool bucketed_ = false;
+  // Ranks whose key is in place (keys before are smaller, keys after larger), ascending.
+  std::vector<std::size_t> placed_;
   bool fully_sorted_ = false;
+
+  void distributeIntoBuckets();
 };
 
 }  // namespace bboe

@@ -2,9 +2,8 @@
 
 #include <map>
 
-#include "framework/bundle/bundle_file.h"
-#include "framework/bundle/edge_bundle.h"
 #include "framework/cli/cli_context.h"
+#include "framework/cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/scenario_drawing.h"
 #include "framework/planning/planner_registry.h"
@@ -51,22 +50,14 @@ void drawPath(SvgDrawing& drawing, const Scenario& scenario, const Solution& sol
 int runPlan(const PlanArguments& args, const CliContext& ctx) {
   const Scenario scenario = loadScenario(args.scenario, *ctx.systems);
   std::unique_ptr<Planner> planner = builtinPlanners().make(args.planner);
-  for (const std::string& assignment : args.params) {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos) throw InputError("--param", assignment, "expected key=value");
-    planner->params().set(assignment.substr(0, eq), assignment.substr(eq + 1));
-  }
+  applyParamAssignments(*planner, args.params);
   std::optional<EdgeBundle> bundle;
   PlanningProblem problem;
   problem.scenario = &scenario;
   problem.seed = args.seed;
-  if (!args.bundle.empty()) {
-    bundle.emplace(loadBundle(args.bundle, *scenario.system));
-    problem.bundle = &*bundle;
-    problem.bundle_label = args.bundle;
-  }
+  useBundleFile(args.bundle, *scenario.system, bundle, problem);
 
-  PlanResult result = planner->solve(problem, Termination(args.time_limit_s, args.max_iterations));
+  PlanResult result = setupAndSolve(*planner, problem, args.time_limit_s, args.max_iterations);
   Solution& solution = result.solution;
   std::string verdict = "not solved within the budget";
   bool valid = false;
@@ -85,9 +76,9 @@ int runPlan(const PlanArguments& args, const CliContext& ctx) {
     drawing.save(args.svg);
   }
   const PlannerStatistics& st = result.statistics;
-  fmt::print("{} on {} (seed {}): {} in {:.4f} s, cost {:.3f}, {} iterations, {} propagations, trees {}/{}; {}\n",
+  fmt::print("{} on {} (seed {}): {} in {:.4f} s, cost {:.3f}, {} iterations, {} propagations, trees {}/{}, setup {:.4f} s; {}\n",
              args.planner, scenario.name, args.seed, solution.solved ? "solved" : "unsolved", solution.time_s,
-             solution.cost, st.iterations, st.propagation_attempts, st.forward_tree_size, st.reverse_tree_size, verdict);
+             solution.cost, st.iterations, st.propagation_attempts, st.forward_tree_size, st.reverse_tree_size, solution.setup_time_s, verdict);
   return solution.solved && valid ? 0 : 1;
 }
 

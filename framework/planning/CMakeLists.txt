@@ -2,6 +2,7 @@
 # the planner facade and its registry.
 add_library(bboe_planning STATIC
   param_set.cc
+  planner.cc
   planner_statistics.cc
   planner_registry.cc
   state_kd_tree.cc

@@ -3,6 +3,7 @@
 // termination condition. The result is a solution in the "bboe-solution/1" form plus statistics.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,10 +47,19 @@ class Planner {
   ParamSet& params() { return params_; }
   const ParamSet& params() const { return params_; }
 
+  // Work that reads nothing but the problem's bundle and system (loading or generating the
+  // bundle, building its indexes), done before the clock starts. solve() does it itself when
+  // it was not done, inside the clock.
+  virtual void setup(const PlanningProblem&) {}
   virtual PlanResult solve(const PlanningProblem& problem, const Termination& termination) = 0;
 
  protected:
   ParamSet params_;
 };
+
+// How every caller runs a planner: setup (timed, into solution.setup_time_s), then solve
+// under a budget that starts after setup.
+PlanResult setupAndSolve(Planner& planner, const PlanningProblem& problem, double time_limit_s,
+                         std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max());
 
 }  // namespace bboe

@@ -11,6 +11,13 @@ nlohmann::json PlannerStatistics::toJson() const {
       {"collision_checks", collision_checks},
       {"forward_tree_size", forward_tree_size},
       {"reverse_tree_size", reverse_tree_size},
+      {"explore_steps", explore_steps},
+      {"exploit_steps", exploit_steps},
+      {"random_steps", random_steps},
+      {"exploit_successes", exploit_successes},
+      {"exploit_failures", exploit_failures},
+      {"first_rank_successes", first_rank_successes},
+      {"rank0_failures", rank0_failures},
       {"time_nearest_neighbour_s", phases.nearest_neighbour_s},
       {"time_selection_s", phases.selection_s},
       {"time_propagation_s", phases.propagation_s},
@@ -36,6 +43,13 @@ PlannerStatistics PlannerStatistics::fromJson(const nlohmann::json& j) {
   read("collision_checks", s.collision_checks);
   read("forward_tree_size", s.forward_tree_size);
   read("reverse_tree_size", s.reverse_tree_size);
+  read("explore_steps", s.explore_steps);
+  read("exploit_steps", s.exploit_steps);
+  read("random_steps", s.random_steps);
+  read("exploit_successes", s.exploit_successes);
+  read("exploit_failures", s.exploit_failures);
+  read("first_rank_successes", s.first_rank_successes);
+  read("rank0_failures", s.rank0_failures);
   read("time_nearest_neighbour_s", s.phases.nearest_neighbour_s);
   read("time_selection_s", s.phases.selection_s);
   read("time_propagation_s", s.phases.propagation_s);

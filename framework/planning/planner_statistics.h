@@ -12,6 +12,7 @@ struct PhaseTimes {
   double nearest_neighbour_s = 0.0;
   double selection_s = 0.0;    // choosing and ranking candidate edges or controls
   double propagation_s = 0.0;  // integrating / placing motions, collision checks excluded
+  // Timed per motion (one edge or one Monte-Carlo control), never per integration step.
   double collision_s = 0.0;
 };
 
@@ -28,6 +29,15 @@ struct PlannerStatistics {
   std::uint64_t collision_checks = 0;
   std::uint64_t forward_tree_size = 0;
   std::uint64_t reverse_tree_size = 0;
+  // Alg. 1 steps by role (bidirectional searches), and how exploitation fared.
+  std::uint64_t explore_steps = 0;
+  std::uint64_t exploit_steps = 0;
+  std::uint64_t random_steps = 0;
+  std::uint64_t exploit_successes = 0;
+  std::uint64_t exploit_failures = 0;
+  // Ranked bundle expansions: the best edge (rank 0) valid, or tried and invalid.
+  std::uint64_t first_rank_successes = 0;
+  std::uint64_t rank0_failures = 0;
   PhaseTimes phases;
   std::vector<CostSample> cost_over_time;  // for planners that improve their solution
 

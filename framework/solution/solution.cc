@@ -121,6 +121,7 @@ nlohmann::json solutionToJson(const Solution& solution) {
       {"seed", solution.seed},
       {"solved", solution.solved},
       {"time_s", solution.time_s},
+      {"setup_time_s", solution.setup_time_s},
       {"cost", solution.cost},
       {"dt", solution.dt},
       {"start", vectorToJson(solution.start)},
@@ -144,6 +145,7 @@ Solution solutionFromJson(const nlohmann::json& j, const std::string& source) {
   s.seed = r.unsignedInteger(r.member(j, "", "seed"), "seed");
   s.solved = r.boolean(r.member(j, "", "solved"), "solved");
   s.time_s = r.nonNegativeNumber(r.member(j, "", "time_s"), "time_s");
+  if (j.contains("setup_time_s")) s.setup_time_s = r.nonNegativeNumber(j["setup_time_s"], "setup_time_s");
   s.cost = r.nonNegativeNumber(r.member(j, "", "cost"), "cost");
   s.dt = r.finiteNumber(r.member(j, "", "dt"), "dt");
   if (s.dt <= 0.0) r.fail("dt", fmt::format("must be positive, got {}", s.dt));

@@ -23,7 +23,8 @@ struct Solution {
   nlohmann::json planner_params = nlohmann::json::object();
   std::uint64_t seed = 0;
   bool solved = false;
-  double time_s = 0.0;
+  double time_s = 0.0;        // planning, from the start of the clock
+  double setup_time_s = 0.0;  // optional: bundle loading and indexing before the clock
   double cost = 0.0;  // (x, y) distance travelled, summed over integration steps
   double dt = 0.1;
   State start;

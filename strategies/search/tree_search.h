@@ -17,6 +17,7 @@ class TreeSearch : public Planner {
  public:
   TreeSearch(std::string name, std::unique_ptr<ExtenderFactory> extender);
   std::string name() const override { return name_; }
+  void setup(const PlanningProblem& problem) final { extender_->prepare(problem); }
   PlanResult solve(const PlanningProblem& problem, const Termination& termination) final;
 
  protected:

@@ -8,23 +8,24 @@ namespace {
 
 class BiasedSkipN final : public EdgeSelection {
  public:
-  explicit BiasedSkipN(int n) : n_(n) {}
+  explicit BiasedSkipN(const SelectionOptions& o) : o_(o) {}
   std::optional<Expansion> select(EdgeCandidates& candidates, Rng&) const override {
-    for (int rank = 0; rank < candidates.size(); rank += n_) {
+    const int skip = rankSkip(candidates.size(), o_);
+    for (int rank = 0; rank < candidates.size(); rank += skip) {
       if (auto e = candidates.tryEdge(candidates.ranked(rank).edge)) return e;
     }
     return std::nullopt;
   }
 
  private:
-  int n_;
+  SelectionOptions o_;
 };
 
 }  // namespace
 
 EdgeSelectionEntry biasedSkipNEntry() {
-  return {"biased_skip_n", "beta_biased: ranks 0, N, 2N, ... of the near edges sorted by end distance to the target",
-          [](const SelectionOptions& o) { return std::make_unique<BiasedSkipN>(o.skip_n); }};
+  return {"biased_skip_n", "beta_biased: ranks 0, N, 2N, ... (or 0, |near|/M, ... when M is set) of the near edges sorted by end distance to the target",
+          [](const SelectionOptions& o) { return std::make_unique<BiasedSkipN>(o); }};
 }
 
 }  // namespace bboe

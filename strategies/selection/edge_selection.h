@@ -15,6 +15,7 @@ namespace bboe {
 
 struct SelectionOptions {
   int skip_n = 500;       // N of beta_biased
+  int ranks_m = 0;        // M fixed (skip |near| / M); 0: M = |near| / N
   int best_of_k = 100;    // K of best_of_k
 };
 
@@ -43,6 +44,12 @@ std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const 
 
 // M = |beta_near| / N, at least 1: the size of beta_random and (with the best edge) of beta_biased.
 inline int skipMultiple(int near_count, int skip_n) { return near_count / skip_n > 0 ? near_count / skip_n : 1; }
+// M and the skip between ranks of beta_biased: the paper's M = |near| / N, or a fixed M with
+// skip |near| / M (at least 1).
+inline int ranksM(int near_count, const SelectionOptions& o) { return o.ranks_m > 0 ? o.ranks_m : skipMultiple(near_count, o.skip_n); }
+inline int rankSkip(int near_count, const SelectionOptions& o) {
+  return o.ranks_m > 0 ? (near_count / o.ranks_m > 0 ? near_count / o.ranks_m : 1) : o.skip_n;
+}
 
 // Tries the near edges at the given positions (EdgeCandidates::at) and keeps the valid
 // expansion that ends closest to the target.

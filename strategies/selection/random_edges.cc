@@ -7,10 +7,10 @@ namespace {
 
 class RandomEdges final : public EdgeSelection {
  public:
-  explicit RandomEdges(int n) : n_(n) {}
+  explicit RandomEdges(const SelectionOptions& o) : o_(o) {}
   std::optional<Expansion> select(EdgeCandidates& candidates, Rng& rng) const override {
     thread_local std::vector<int> picks;
-    sampleDistinct(candidates.size(), skipMultiple(candidates.size(), n_), rng, picks);
+    sampleDistinct(candidates.size(), ranksM(candidates.size(), o_), rng, picks);
     for (int p : picks) {
       if (auto e = candidates.tryEdge(candidates.at(p).edge)) return e;
     }
@@ -18,14 +18,14 @@ class RandomEdges final : public EdgeSelection {
   }
 
  private:
-  int n_;
+  SelectionOptions o_;
 };
 
 }  // namespace
 
 EdgeSelectionEntry randomEdgesEntry() {
-  return {"random", "beta_random: M = |near|/N distinct random near edges, tried in draw order",
-          [](const SelectionOptions& o) { return std::make_unique<RandomEdges>(o.skip_n); }};
+  return {"random", "beta_random: M (|near|/N unless set) distinct random near edges, tried in draw order",
+          [](const SelectionOptions& o) { return std::make_unique<RandomEdges>(o); }};
 }
 
 }  // namespace bboe

@@ -1,0 +1,63 @@
+#include "framework/bundle/pose_rank_index.h"
+
+#include <algorithm>
+#include <limits>
+#include <nanoflann.hpp>
+#include <numbers>
+
+namespace bboe {
+
+struct PoseRankIndex::Tree {
+  struct Points {
+    const std::vector<double>* points;
+    std::size_t kdtree_get_point_count() const { return points->size() / 3; }
+    double kdtree_get_pt(std::size_t i, std::size_t d) const { return (*points)[3 * i + d]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 3, std::uint32_t>;
+
+  explicit Tree(const std::vector<double>* p) : points{p}, kd_tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+    kd_tree.buildIndex();
+  }
+  Points points;
+  KdTree kd_tree;
+};
+
+PoseRankIndex::PoseRankIndex(const double* const columns[3], std::size_t count, const double weights[3])
+    : points_(3 * count), weights_{weights[0], weights[1], weights[2]} {
+  for (std::size_t i = 0; i < count; ++i) {
+    for (int c = 0; c < 3; ++c) points_[3 * i + c] = weights[c] * columns[c][i];
+  }
+  tree_ = std::make_unique<Tree>(&points_);
+}
+
+PoseRankIndex::~PoseRankIndex() = default;
+
+std::size_t PoseRankIndex::memoryBytes() const {
+  // Points, the tree's index permutation and about one node per 5 points (leaves of up to 10).
+  return points_.capacity() * sizeof(double) + size() * (sizeof(std::uint32_t) + 16);
+}
+
+void PoseRankIndex::nearest(const double target[3], std::size_t k, std::vector<PoseIndexMatch>& out, double& bound) const {
+  bound = std::numeric_limits<double>::infinity();
+  k = std::min(k, size());
+  if (k == 0) return;
+  // For yaw a and target t in [-pi, pi), the wrapped difference is a - t or a - (t -+ 2 pi).
+  const double turn = 2.0 * std::numbers::pi;
+  const double images[2] = {target[2], target[2] >= 0.0 ? target[2] - turn : target[2] + turn};
+  thread_local std::vector<std::uint32_t> indices;
+  thread_local std::vector<double> distances;
+  indices.resize(k);
+  distances.resize(k);
+  for (const double yaw : images) {
+    const double query[3] = {weights_[0] * target[0], weights_[1] * target[1], weights_[2] * yaw};
+    const std::size_t found = tree_->kd_tree.knnSearch(query, k, indices.data(), distances.data());
+    for (std::size_t j = 0; j < found; ++j) out.push_back({indices[j], distances[j]});
+    if (found == k && k < size()) bound = std::min(bound, distances[k - 1]);
+  }
+}
+
+}  // namespace bboe

@@ -1,0 +1,23 @@
+#include "framework/cli/planner_arguments.h"
+
+#include "framework/bundle/bundle_file.h"
+#include "framework/core/input_error.h"
+
+namespace bboe {
+
+void applyParamAssignments(Planner& planner, const std::vector<std::string>& assignments) {
+  for (const std::string& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos) throw InputError("--param", assignment, "expected key=value");
+    planner.params().set(assignment.substr(0, eq), assignment.substr(eq + 1));
+  }
+}
+
+void useBundleFile(const std::string& path, const System& system, std::optional<EdgeBundle>& bundle, PlanningProblem& problem) {
+  if (path.empty()) return;
+  bundle.emplace(loadBundle(path, system));
+  problem.bundle = &*bundle;
+  problem.bundle_label = path;
+}
+
+}  // namespace bboe

@@ -2,12 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <numbers>
+#include <type_traits>
 
 #include "framework/bundle/bundle_generator.h"
 #include "framework/bundle/bundle_test_support.h"
 #include "framework/bundle/edge_placement.h"
 #include "framework/core/random.h"
+#include "framework/core/angles.h"
 #include "framework/core/input_error.h"
 
 namespace bboe {
@@ -78,6 +82,70 @@ TEST_P(BundleQueryTest, RankedDistancesAreThoseOfThePlacedEdges) {
       // The best edge is no farther than any other.
       const double best = ranked.rank(0).squared_distance;
       for (std::size_t j = 0; j < ranked.size(); ++j) EXPECT_LE(best, ranked.at(j).squared_distance);
+    }
+  }
+}
+
+
+// The comparator every ranking must reproduce: distance rounded to float, then edge index.
+std::vector<RankedCandidate> bruteForceRanking(const BundleQuery& query, const BundleQueryWorkspace& ws) {
+  std::vector<RankedCandidate> all;
+  for (std::size_t i = 0; i < query.candidateCount(ws); ++i) all.push_back(query.at(i, ws));
+  std::sort(all.begin(), all.end(), [](const RankedCandidate& a, const RankedCandidate& b) {
+    const float fa = static_cast<float>(a.squared_distance), fb = static_cast<float>(b.squared_distance);
+    return fa < fb || (fa == fb && a.edge < b.edge);
+  });
+  return all;
+}
+
+// Every edge twice (edges i and i + n identical): every distance is a tie.
+EdgeBundle duplicated(const System& system, const EdgeBundle& bundle) {
+  const BundleColumns& c = bundle.columns();
+  const std::size_t n = c.edge_count;
+  BundleColumns d;
+  d.edge_count = 2 * n;
+  const auto twice = [n](const auto& column) {
+    std::remove_cvref_t<decltype(column)> out;
+    for (std::size_t start = 0; start < column.size(); start += n) {
+      for (int copy = 0; copy < 2; ++copy) out.insert(out.end(), column.begin() + start, column.begin() + start + n);
+    }
+    return out;
+  };
+  d.start_free = twice(c.start_free);
+  d.end = twice(c.end);
+  d.control = twice(c.control);
+  d.steps = twice(c.steps);
+  d.trajectory = c.trajectory;
+  d.trajectory.insert(d.trajectory.end(), c.trajectory.begin(), c.trajectory.end());
+  return EdgeBundle(system, std::move(d));
+}
+
+TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
+  const EdgeBundle tied = duplicated(*system_, bundle_);
+  SplitMix64 rng(23);
+  for (const EdgeBundle* bundle : {&bundle_, &tied}) {
+    const BundleQuery query(*bundle, *system_);
+    BundleQueryWorkspace ws;
+    for (int trial = 0; trial < 40; ++trial) {
+      const State x = randomState(*system_, rng);
+      State target = trial % 4 == 0 ? x : randomState(*system_, rng);
+      // Targets straddling the yaw wrap, seen from the node, and targets on the node itself.
+      if (trial % 4 == 1) target[2] = wrapAngle(x[2] + std::numbers::pi - 1e-9);
+      if (trial % 4 == 2) target[2] = wrapAngle(x[2] - std::numbers::pi + 1e-9);
+      for (EdgeDirection direction : {EdgeDirection::kForward, EdgeDirection::kBackward}) {
+        query.beginRanking(x, target, 0.1, direction, ws);
+        const std::vector<RankedCandidate> expected = bruteForceRanking(query, ws);
+        if (expected.empty()) continue;
+        // Rank 0 alone (the index path for pose-only systems), then strided ranks on demand.
+        EXPECT_EQ(query.rank(0, ws), expected[0]) << "trial " << trial;
+        const std::size_t stride = 1 + expected.size() / 20;
+        for (std::size_t k = stride; k < expected.size(); k += stride) ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
+        // Ranks asked in any order, again from a fresh ranking.
+        query.beginRanking(x, target, 0.1, direction, ws);
+        for (std::size_t k : {expected.size() - 1, expected.size() / 2, std::size_t{1}, std::size_t{0}, expected.size() / 3}) {
+          if (k < expected.size()) ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
+        }
+      }
     }
   }
 }

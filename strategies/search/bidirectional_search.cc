@@ -64,13 +64,13 @@ class BidirectionalSearch final : public TreeSearch {
       }
       return best;
     };
-    const auto enqueue = [&](int f, double r) {
-      const double key = bestThroughReverse(f, r, nullptr);
+    const auto offer = [&](int f, double key) {
       if (key < queued_key[f] && key < popped_key[f]) {
         queue.push({key, f});
         queued_key[f] = key;
       }
     };
+    const auto enqueue = [&](int f, double r) { offer(f, bestThroughReverse(f, r, nullptr)); };
     const auto nearestIn = [&](const SearchTree& tree, const State& x) {
       PhaseTimer t(run.stats.phases.nearest_neighbour_s);
       return tree.nearest(x);
@@ -79,7 +79,9 @@ class BidirectionalSearch final : public TreeSearch {
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
       run.stats.iterations = k;
       const double v_rev = reverse.size();
-      const double r_k = std::min(o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)), o_.delta_hr);
+      // With one reverse node the formula gives 0 (log 1 = 0), which would leave the goal
+      // unreachable as a heuristic; the cap delta_hr applies then, as in the authors' code.
+      const double r_k = v_rev < 2.0 ? o_.delta_hr : std::min(o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)), o_.delta_hr);
 
       // Reverse search (lines 7-14).
       {
@@ -92,8 +94,12 @@ class BidirectionalSearch final : public TreeSearch {
             PhaseTimer t(run.stats.phases.nearest_neighbour_s);
             forward.withinRadius(reverse.node(x_rev).state, r_k, near);
           }
-          const std::vector<int> forward_near = near;
-          for (int f : forward_near) enqueue(f, r_k);
+          // Each forward node's key already holds its best through the older reverse nodes,
+          // so only the path through the new one can improve it: O(1) per node, where
+          // recomputing the best over every reverse node within r_k made the update
+          // quadratic in r_k (docs/design-notes.md).
+          const TreeNode& y = reverse.node(x_rev);
+          for (int f : near) offer(f, forward.node(f).cost + system.distance(forward.node(f).state, y.state) + y.cost);
         }
       }
 
@@ -103,6 +109,7 @@ class BidirectionalSearch final : public TreeSearch {
       std::optional<Expansion> e_for;
       int parent = -1;
       if (c_rand < q) {
+        ++run.stats.exploit_steps;
         int x_pop = -1;
         while (x_pop < 0 && !queue.empty()) {
           const QueueItem top = queue.top();
@@ -118,15 +125,18 @@ class BidirectionalSearch final : public TreeSearch {
           if (x_best >= 0) {
             e_for = run.extender.extend(forward.node(x_pop).state, reverse.node(x_best).state, TreeDirection::kForward, ExtendRole::kExploit, run.rng, run.stats);
             parent = x_pop;
+            ++(e_for ? run.stats.exploit_successes : run.stats.exploit_failures);
           }
         }
         if (!e_for) {
+          ++run.stats.explore_steps;
           const State x_rand = sampleState(system, bounds, run.rng);
           parent = nearestIn(forward, x_rand);
           e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kExplore, run.rng, run.stats);
         }
       }
       if (c_rand >= q || !e_for) {
+        ++run.stats.random_steps;
         const State x_rand = sampleState(system, bounds, run.rng);
         parent = nearestIn(forward, x_rand);
         e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kRandom, run.rng, run.stats);

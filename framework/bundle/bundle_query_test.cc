@@ -123,7 +123,7 @@ EdgeBundle duplicated(const System& system, const EdgeBundle& bundle) {
 TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
   const EdgeBundle tied = duplicated(*system_, bundle_);
   SplitMix64 rng(23);
-  for (const EdgeBundle* bundle : {&bundle_, &tied}) {
+  for (const EdgeBundle* bundle : {static_cast<const EdgeBundle*>(&bundle_), &tied}) {
     const BundleQuery query(*bundle, *system_);
     BundleQueryWorkspace ws;
     for (int trial = 0; trial < 40; ++trial) {
@@ -143,7 +143,9 @@ TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
         // Ranks asked in any order, again from a fresh ranking.
         query.beginRanking(x, target, 0.1, direction, ws);
         for (std::size_t k : {expected.size() - 1, expected.size() / 2, std::size_t{1}, std::size_t{0}, expected.size() / 3}) {
-          if (k < expected.size()) ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
+          if (k < expected.size()) {
+            ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
+          }
         }
       }
     }

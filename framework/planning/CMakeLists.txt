@@ -10,5 +10,5 @@ add_library(bboe_planning STATIC
 target_link_libraries(bboe_planning PUBLIC bboe_scenario bboe_solution bboe_systems nanoflann::nanoflann nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen)
 
 bboe_add_gtest(bboe_planning_test
-  SOURCES param_set_test.cc state_kd_tree_test.cc
+  SOURCES param_set_test.cc planner_test.cc state_kd_tree_test.cc
   LIBS bboe_planning)

@@ -4,6 +4,7 @@
 #include <limits>
 #include <queue>
 
+#include "strategies/search/heuristic_radius.h"
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
 
@@ -78,10 +79,7 @@ class BidirectionalSearch final : public TreeSearch {
 
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
       run.stats.iterations = k;
-      const double v_rev = reverse.size();
-      // With one reverse node the formula gives 0 (log 1 = 0), which would leave the goal
-      // unreachable as a heuristic; the cap delta_hr applies then, as in the authors' code.
-      const double r_k = v_rev < 2.0 ? o_.delta_hr : std::min(o_.gamma * std::pow(std::log(v_rev) / v_rev, 1.0 / (d + 1.0)), o_.delta_hr);
+      const double r_k = heuristicRadius(o_.gamma, o_.delta_hr, reverse.size(), d);
 
       // Reverse search (lines 7-14).
       {

@@ -1,0 +1,117 @@
+// The bidirectional search (Alg. 1): r_k, role dispatch, exploitation, and that the results
+// of the shared search did not move when its bookkeeping was made cheaper.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "framework/planning/planner_registry.h"
+#include "framework/scenario/scenario.h"
+#include "strategies/search/heuristic_radius.h"
+#include "systems/system_registry.h"
+
+namespace bboe {
+namespace {
+
+const Scenario& scenario(const std::string& name) {
+  static std::map<std::string, Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    it = cache.emplace(name, loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + name + ".yaml", builtinSystems())).first;
+  }
+  return it->second;
+}
+
+PlanResult plan(const std::string& planner_name, const std::string& scenario_name, std::uint64_t seed, std::uint64_t iterations,
+                const std::vector<std::pair<std::string, std::string>>& params = {}) {
+  std::unique_ptr<Planner> planner = builtinPlanners().make(planner_name);
+  for (const auto& [key, value] : params) planner->params().set(key, value);
+  PlanningProblem problem;
+  problem.scenario = &scenario(scenario_name);
+  problem.seed = seed;
+  return setupAndSolve(*planner, problem, 600.0, iterations);
+}
+
+TEST(HeuristicRadius, IsDeltaHrForASingleReverseNode) {
+  EXPECT_EQ(heuristicRadius(10.0, 3.0, 1.0, 3.0), 3.0);
+  EXPECT_EQ(heuristicRadius(10.0, 3.0, 0.0, 3.0), 3.0);
+}
+
+TEST(HeuristicRadius, FollowsTheFormulaBelowTheCap) {
+  const double n = 5000.0;
+  const double formula = 10.0 * std::pow(std::log(n) / n, 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(heuristicRadius(10.0, 100.0, n, 3.0), formula);
+  EXPECT_DOUBLE_EQ(heuristicRadius(10.0, 0.5, n, 3.0), 0.5);
+  EXPECT_GT(heuristicRadius(10.0, 100.0, 100.0, 3.0), heuristicRadius(10.0, 100.0, 1000.0, 3.0));
+}
+
+TEST(BidirectionalSearch, EveryIterationTakesOneForwardRole) {
+  for (const std::string name : {"bboe", "gbrrt"}) {
+    const PlannerStatistics st = plan(name, "medium", 3, 600).statistics;
+    // An exploit step without a valid expansion falls back to exploration (Alg. 1 line 24),
+    // and a failed exploration to a random step (line 28), as does every non-exploit step.
+    EXPECT_LE(st.exploit_successes + st.exploit_failures, st.exploit_steps) << name;
+    EXPECT_EQ(st.explore_steps, st.exploit_steps - st.exploit_successes) << name;
+    EXPECT_GE(st.random_steps, st.iterations - st.exploit_steps) << name;
+    EXPECT_LE(st.random_steps, st.iterations - st.exploit_steps + st.explore_steps) << name;
+    EXPECT_GT(st.exploit_steps, 0u) << name;
+    EXPECT_GT(st.exploit_successes, 0u) << name;
+    EXPECT_GT(st.random_steps, 0u) << name;
+  }
+}
+
+TEST(BidirectionalSearch, PExploitZeroNeverExploits) {
+  const PlannerStatistics st = plan("bboe", "medium", 2, 300, {{"p_exploit", "0"}}).statistics;
+  EXPECT_EQ(st.exploit_steps, 0u);
+  EXPECT_EQ(st.explore_steps, 0u);
+  EXPECT_EQ(st.random_steps, st.iterations);
+}
+
+TEST(BidirectionalSearch, PExploitOneTakesRandomStepsOnlyAfterFailedExploration) {
+  const PlannerStatistics st = plan("bboe", "medium", 2, 300, {{"p_exploit", "1"}}).statistics;
+  EXPECT_EQ(st.exploit_steps, st.iterations);
+  EXPECT_LE(st.random_steps, st.explore_steps);
+  EXPECT_EQ(st.explore_steps, st.exploit_steps - st.exploit_successes);
+}
+
+TEST(BidirectionalSearch, LargeHeuristicRadiiStillSolve) {
+  // The radius that made the old re-keying quadratic; iteration budgets keep this deterministic.
+  for (const std::string delta : {"3", "7", "10"}) {
+    const PlanResult r = plan("gbrrt", "easy", 1, 20000, {{"delta_hr", delta}});
+    EXPECT_TRUE(r.solution.solved) << "delta_hr " << delta;
+  }
+}
+
+// Solutions of main at 0ffc566 (before the ranking, timer and queue changes), `bboe plan
+// experiments/scenarios/medium.yaml --planner P --seed S --max-iterations 1500`: what the
+// planners compute must not have moved.
+struct Golden {
+  const char* planner;
+  std::uint64_t seed;
+  bool solved;
+  double cost;
+  std::uint64_t propagation_attempts;
+  std::uint64_t collision_checks;
+};
+
+TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
+  const Golden golden[] = {
+      {"gbrrt", 1, false, 0.0, 30040, 315248},
+      {"gbrrt", 2, false, 0.0, 30060, 315257},
+      {"rrt", 1, true, 34.31006045098983, 6000, 63630},
+      {"rrt", 2, true, 35.069466114427684, 8840, 95116},
+      {"rrt_star", 2, true, 33.96497602082401, 28880, 319890},
+      {"bboe", 1, true, 32.452104057721115, 3756, 27612},
+      {"bboe", 2, false, 0.0, 6380, 47334},
+  };
+  for (const Golden& g : golden) {
+    const PlanResult r = plan(g.planner, "medium", g.seed, 1500);
+    EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
+  }
+}
+
+}  // namespace
+}  // namespace bboe

@@ -31,6 +31,10 @@ bboe_add_gtest(bboe_planners_test
   SOURCES planners_test.cc
   LIBS bboe_strategies bboe_validation)
 
+bboe_add_gtest(bboe_bundle_extender_test
+  SOURCES bundle_extender_test.cc
+  LIBS bboe_strategies)
+
 bboe_add_gtest(bboe_bidirectional_search_test
   SOURCES search/bidirectional_search_test.cc
   LIBS bboe_strategies)

@@ -1,5 +1,7 @@
 #include "strategies/bundle_extender.h"
 
+#include <algorithm>
+
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
 #include "framework/bundle/edge_propagator.h"
@@ -58,8 +60,8 @@ class BundleExtender final : public Extender {
     random_ = makeEdgeSelection(roles.random, selection);
   }
 
-  std::optional<Expansion> extend(const State& node, const State& target, TreeDirection direction, ExtendRole role,
-                                  Rng& rng, PlannerStatistics& stats) override {
+  std::optional<Expansion> extend(const State& node, int node_index, const State& target, TreeDirection direction,
+                                  ExtendRole role, Rng& rng, PlannerStatistics& stats) override {
     const EdgeSelection* selection = explore_.get();
     if (role == ExtendRole::kExploit) {
       selection = drawBiased(options_.k_bias, rng) ? exploit_.get() : exploit_alternative_.get();
@@ -67,13 +69,23 @@ class BundleExtender final : public Extender {
       selection = random_.get();
     }
     const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
+    std::vector<std::uint32_t>* tried = options_.skip_tried && node_index >= 0 ? &triedFrom(direction, node_index) : nullptr;
     {
       PhaseTimer t(stats.phases.selection_s);
-      query_.beginRanking(node, target, options_.theta, edge_direction, ws_);
+      query_.beginRanking(node, target, options_.theta, edge_direction, ws_, tried);
     }
-    auto try_edge = [&](std::uint32_t edge) { return tryEdge(edge, node, direction, stats); };
+    tried_now_.clear();
+    auto try_edge = [&](std::uint32_t edge) {
+      if (tried) tried_now_.push_back(edge);
+      return tryEdge(edge, node, direction, stats);
+    };
     BundleCandidates candidates(query_, ws_, stats, try_edge);
-    return selection->select(candidates, rng);
+    std::optional<Expansion> expansion = selection->select(candidates, rng);
+    // Marked after the expansion: the ranking read the list as it was when it began.
+    if (tried) {
+      for (const std::uint32_t edge : tried_now_) tried->insert(std::lower_bound(tried->begin(), tried->end(), edge), edge);
+    }
+    return expansion;
   }
 
  private:
@@ -101,7 +113,17 @@ class BundleExtender final : public Extender {
     return Expansion{motion.state, u, motion.steps, length};
   }
 
+  // The edges tried from one node (skip_tried), ascending: a short list per node, where a
+  // mask over the bundle would cost |bundle| / 8 bytes per node.
+  std::vector<std::uint32_t>& triedFrom(TreeDirection direction, int node) {
+    auto& lists = tried_[direction == TreeDirection::kForward ? 0 : 1];
+    if (lists.size() <= static_cast<std::size_t>(node)) lists.resize(static_cast<std::size_t>(node) + 1);
+    return lists[static_cast<std::size_t>(node)];
+  }
+
   BundleExtenderOptions options_;
+  std::vector<std::vector<std::uint32_t>> tried_[2];
+  std::vector<std::uint32_t> tried_now_;
   const System& system_;
   const EdgeBundle& bundle_;
   BundleQuery query_;
@@ -120,6 +142,8 @@ class BundleExtenderFactory final : public ExtenderFactory {
     params.declare("N", &options_.skip_n, 1, 1000000, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N");
     params.declare("M", &options_.ranks_m, 0, 1000000,
                    "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M");
+    params.declare("skip_tried", &options_.skip_tried,
+                   "rank only edges not yet tried from the node (every try marked, successes too), as the authors' code does");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
     params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
   }

@@ -24,6 +24,7 @@ struct BundleExtenderOptions {
   int ranks_m = 0;  // 0: M = |near| / N (the paper's rule)
   int best_of_k = 100;
   double theta = 0.1;  // beta_near radius over the non-pose coordinates
+  bool skip_tried = false;  // exclude edges already tried from the node
 };
 
 // Alg. 2 lines 5-7: one draw; true (beta_biased) with probability k_bias.

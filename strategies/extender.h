@@ -20,11 +20,15 @@ enum class ExtendRole {
   kRandom,   // a random expansion, the target only a hint (lines 29-31)
 };
 
+inline constexpr int kNotATreeNode = -1;
+
 class Extender {
  public:
   virtual ~Extender() = default;
-  // nullopt when every motion tried was invalid (the paper's NULL).
-  virtual std::optional<Expansion> extend(const State& node, const State& target, TreeDirection direction,
+  // nullopt when every motion tried was invalid (the paper's NULL). `node_index` is the
+  // node's index in the tree of `direction` (kNotATreeNode for a state outside the trees):
+  // extenders that remember per node what they tried key it so.
+  virtual std::optional<Expansion> extend(const State& node, int node_index, const State& target, TreeDirection direction,
                                           ExtendRole role, Rng& rng, PlannerStatistics& stats) = 0;
 };
 

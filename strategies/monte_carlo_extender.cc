@@ -13,7 +13,7 @@ class MonteCarloExtender final : public Extender {
   MonteCarloExtender(const MonteCarloOptions& options, const Scenario& scenario)
       : options_(options), system_(*scenario.system), checker_(system_, scenario.world) {}
 
-  std::optional<Expansion> extend(const State& node, const State& target, TreeDirection direction, ExtendRole,
+  std::optional<Expansion> extend(const State& node, int, const State& target, TreeDirection direction, ExtendRole,
                                   Rng& rng, PlannerStatistics& stats) override {
     std::optional<Expansion> best;
     double best_distance = std::numeric_limits<double>::infinity();

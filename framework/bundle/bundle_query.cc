@@ -1,5 +1,6 @@
 #include "framework/bundle/bundle_query.h"
 
+#include <algorithm>
 #include <array>
 #include <numbers>
 #include <numeric>
@@ -47,17 +48,34 @@ RankedEdges& BundleQuery::rankNearEdges(const State& x, const State& target, dou
 }
 
 void BundleQuery::beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
-                               BundleQueryWorkspace& ws) const {
+                               BundleQueryWorkspace& ws, const std::vector<std::uint32_t>* excluded) const {
   ws.direction = direction;
   ws.local_target = system_->inverseTransform(target, System::poseOf(x));
   for (int c : system_->angleIndices()) ws.local_target[c] = wrapAngle(ws.local_target[c]);
   ws.every_edge = bundle_->nonPoseDim() == 0;
-  if (!ws.every_edge) nearEdges(x, theta, direction, ws);
+  ws.excluded = excluded && !excluded->empty() ? excluded : nullptr;
+  if (!ws.every_edge) {
+    nearEdges(x, theta, direction, ws);
+    if (ws.excluded) {
+      const auto kept = std::set_difference(ws.near.begin(), ws.near.end(), ws.excluded->begin(), ws.excluded->end(), ws.near.begin());
+      ws.near.erase(kept, ws.near.end());
+    }
+  }
   ws.distances_ready = false;
 }
 
 void BundleQuery::computeAllDistances(BundleQueryWorkspace& ws) const {
   if (ws.distances_ready) return;
+  if (ws.every_edge && ws.excluded) {
+    // Every edge but the excluded ones, listed once so that the subset loops apply.
+    ws.near.clear();
+    auto skip = ws.excluded->begin();
+    for (std::uint32_t e = 0; e < bundle_->size(); ++e) {
+      if (skip != ws.excluded->end() && *skip == e) ++skip;
+      else ws.near.push_back(e);
+    }
+    ws.every_edge = false;
+  }
   std::array<const double*, kMaxStateDim> columns{};
   for (int c = 0; c < system_->stateDim(); ++c) columns[c] = column(ws.direction, c);
   const std::size_t count = candidateCount(ws);
@@ -77,7 +95,10 @@ RankedCandidate BundleQuery::rank(std::size_t k, BundleQueryWorkspace& ws) const
 }
 
 RankedCandidate BundleQuery::at(std::size_t i, const BundleQueryWorkspace& ws) const {
-  const auto edge = ws.every_edge ? static_cast<std::uint32_t>(i) : ws.near[i];
+  auto edge = ws.every_edge ? static_cast<std::uint32_t>(i) : ws.near[i];
+  if (ws.every_edge && ws.excluded) {
+    for (const std::uint32_t x : *ws.excluded) edge += x <= edge ? 1 : 0;  // the i-th edge not excluded
+  }
   return {squaredDistance(edge, ws.direction, ws.local_target), edge};
 }
 
@@ -86,15 +107,17 @@ std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace
       ws.direction == EdgeDirection::kForward ? bundle_->forwardRankIndex() : bundle_->backwardRankIndex();
   if (index == nullptr || !ws.every_edge) return std::nullopt;
   // A few neighbours per yaw image, so that ties after rounding to float are seen.
+  // Excluded edges are found and dropped like any other, so the query asks for that many more.
   constexpr std::size_t kNeighbours = 4;
+  const std::size_t excluded = ws.excluded ? ws.excluded->size() : 0;
   ws.pose_matches.clear();
   double bound = 0.0;
   const double target[3] = {ws.local_target[0], ws.local_target[1], ws.local_target[2]};
-  index->nearest(target, kNeighbours, ws.pose_matches, bound);
-  if (ws.pose_matches.empty()) return std::nullopt;
+  index->nearest(target, kNeighbours + excluded, ws.pose_matches, bound);
   std::uint64_t best_key = ~std::uint64_t{0};
   double best_distance = 0.0;
   for (const PoseIndexMatch& m : ws.pose_matches) {
+    if (excluded > 0 && std::binary_search(ws.excluded->begin(), ws.excluded->end(), m.edge)) continue;
     const double d = squaredDistance(m.edge, ws.direction, ws.local_target);
     const std::uint64_t key = rankingKey(d, m.edge);
     if (key < best_key) {
@@ -104,6 +127,7 @@ std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace
   }
   // Every edge outside the matches is at least `bound` away (up to the tree's rounding, far
   // below the margin), so its float key is larger unless the bound rounds to the same float.
+  if (best_key == ~std::uint64_t{0}) return std::nullopt;
   constexpr double kMargin = 1.0 - 1e-9;
   if (!(rankingKey(best_distance, 0) >> 32 < rankingKey(bound * kMargin, 0) >> 32)) return std::nullopt;
   return RankedCandidate{best_distance, static_cast<std::uint32_t>(best_key & 0xFFFFFFFFu)};

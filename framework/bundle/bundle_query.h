@@ -28,6 +28,8 @@ struct BundleQueryWorkspace {
   State local_target;
   EdgeDirection direction = EdgeDirection::kForward;
   bool every_edge = false;        // beta_near is the whole bundle (no non-pose coordinates)
+  // Edges left out of this ranking (ascending; null: none), e.g. those already tried from the node.
+  const std::vector<std::uint32_t>* excluded = nullptr;
   bool distances_ready = false;   // ranked holds every candidate's distance
 };
 
@@ -55,9 +57,13 @@ class BundleQuery {
   // and moves the target into the placement frame; rank(0) then comes from the bundle's pose
   // index when it has one (exactly the rank 0 of rankNearEdges), and any further rank from
   // one pass over beta_near plus a selection.
-  void beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
-                    BundleQueryWorkspace& ws) const;
-  std::size_t candidateCount(const BundleQueryWorkspace& ws) const { return ws.every_edge ? bundle_->size() : ws.near.size(); }
+  // `excluded` (ascending edge indices, may be null) leaves edges out of beta_near; it must
+  // stay unchanged until the ranking is done.
+  void beginRanking(const State& x, const State& target, double theta, EdgeDirection direction, BundleQueryWorkspace& ws,
+                    const std::vector<std::uint32_t>* excluded = nullptr) const;
+  std::size_t candidateCount(const BundleQueryWorkspace& ws) const {
+    return ws.every_edge ? bundle_->size() - (ws.excluded ? ws.excluded->size() : 0) : ws.near.size();
+  }
   RankedCandidate rank(std::size_t k, BundleQueryWorkspace& ws) const;
   // The i-th candidate in edge order, with its distance.
   RankedCandidate at(std::size_t i, const BundleQueryWorkspace& ws) const;

@@ -132,16 +132,26 @@ TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
       // Targets straddling the yaw wrap, seen from the node, and targets on the node itself.
       if (trial % 4 == 1) target[2] = wrapAngle(x[2] + std::numbers::pi - 1e-9);
       if (trial % 4 == 2) target[2] = wrapAngle(x[2] - std::numbers::pi + 1e-9);
+      // Every third trial leaves out edges (as skip_tried does), among them likely rank 0.
+      std::vector<std::uint32_t> excluded;
+      if (trial % 3 == 0) {
+        query.beginRanking(x, target, 0.1, EdgeDirection::kForward, ws);
+        if (query.candidateCount(ws) > 0) excluded.push_back(query.rank(0, ws).edge);
+        for (int j = 0; j < 12; ++j) excluded.push_back(static_cast<std::uint32_t>(rng.uniformInt(0, static_cast<int>(bundle->size()) - 1)));
+        std::sort(excluded.begin(), excluded.end());
+        excluded.erase(std::unique(excluded.begin(), excluded.end()), excluded.end());
+      }
       for (EdgeDirection direction : {EdgeDirection::kForward, EdgeDirection::kBackward}) {
-        query.beginRanking(x, target, 0.1, direction, ws);
+        query.beginRanking(x, target, 0.1, direction, ws, &excluded);
         const std::vector<RankedCandidate> expected = bruteForceRanking(query, ws);
+        for (const RankedCandidate& c : expected) ASSERT_FALSE(std::binary_search(excluded.begin(), excluded.end(), c.edge));
         if (expected.empty()) continue;
         // Rank 0 alone (the index path for pose-only systems), then strided ranks on demand.
         EXPECT_EQ(query.rank(0, ws), expected[0]) << "trial " << trial;
         const std::size_t stride = 1 + expected.size() / 20;
         for (std::size_t k = stride; k < expected.size(); k += stride) ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
         // Ranks asked in any order, again from a fresh ranking.
-        query.beginRanking(x, target, 0.1, direction, ws);
+        query.beginRanking(x, target, 0.1, direction, ws, &excluded);
         for (std::size_t k : {expected.size() - 1, expected.size() / 2, std::size_t{1}, std::size_t{0}, expected.size() / 3}) {
           if (k < expected.size()) {
             ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;

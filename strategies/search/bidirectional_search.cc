@@ -85,7 +85,7 @@ class BidirectionalSearch final : public TreeSearch {
       {
         const State x_rand = sampleState(system, bounds, run.rng);
         const int x_near = nearestIn(reverse, x_rand);
-        if (auto e = run.extender.extend(reverse.node(x_near).state, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
+        if (auto e = run.extender.extend(reverse.node(x_near).state, x_near, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
           const int x_rev = reverse.add(x_near, *e);
           // updatePriorityQueue: forward nodes now within r_k of the new reverse node.
           {
@@ -121,7 +121,7 @@ class BidirectionalSearch final : public TreeSearch {
           int x_best = -1;
           bestThroughReverse(x_pop, r_k, &x_best);
           if (x_best >= 0) {
-            e_for = run.extender.extend(forward.node(x_pop).state, reverse.node(x_best).state, TreeDirection::kForward, ExtendRole::kExploit, run.rng, run.stats);
+            e_for = run.extender.extend(forward.node(x_pop).state, x_pop, reverse.node(x_best).state, TreeDirection::kForward, ExtendRole::kExploit, run.rng, run.stats);
             parent = x_pop;
             ++(e_for ? run.stats.exploit_successes : run.stats.exploit_failures);
           }
@@ -130,14 +130,14 @@ class BidirectionalSearch final : public TreeSearch {
           ++run.stats.explore_steps;
           const State x_rand = sampleState(system, bounds, run.rng);
           parent = nearestIn(forward, x_rand);
-          e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kExplore, run.rng, run.stats);
+          e_for = run.extender.extend(forward.node(parent).state, parent, x_rand, TreeDirection::kForward, ExtendRole::kExplore, run.rng, run.stats);
         }
       }
       if (c_rand >= q || !e_for) {
         ++run.stats.random_steps;
         const State x_rand = sampleState(system, bounds, run.rng);
         parent = nearestIn(forward, x_rand);
-        e_for = run.extender.extend(forward.node(parent).state, x_rand, TreeDirection::kForward, ExtendRole::kRandom, run.rng, run.stats);
+        e_for = run.extender.extend(forward.node(parent).state, parent, x_rand, TreeDirection::kForward, ExtendRole::kRandom, run.rng, run.stats);
       }
       if (e_for) {
         const int x_for = forward.add(parent, *e_for);

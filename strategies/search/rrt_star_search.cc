@@ -122,7 +122,7 @@ class RrtStarSearch::Growth {
       parent = tree_.nearestLive(target);
     }
     const std::optional<Expansion> motion = run_.extender.extend(
-        tree_.node(parent).state, target, TreeDirection::kForward, toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore,
+        tree_.node(parent).state, parent, target, TreeDirection::kForward, toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore,
         run_.rng, run_.stats);
     if (!motion) return;
     {
@@ -232,7 +232,7 @@ class RrtStarSearch::Growth {
   }
 
   std::optional<Expansion> connect(const State& from, const State& to) {
-    std::optional<Expansion> e = run_.extender.extend(from, to, TreeDirection::kForward, ExtendRole::kExploit, run_.rng, run_.stats);
+    std::optional<Expansion> e = run_.extender.extend(from, kNotATreeNode, to, TreeDirection::kForward, ExtendRole::kExploit, run_.rng, run_.stats);
     if (e && run_.system.distance(e->new_state, to) <= o_.connect_tolerance) return e;
     return std::nullopt;
   }

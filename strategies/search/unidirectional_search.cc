@@ -25,7 +25,7 @@ class UnidirectionalSearch final : public TreeSearch {
         PhaseTimer t(run.stats.phases.nearest_neighbour_s);
         parent = forward.nearest(target);
       }
-      const auto e = run.extender.extend(forward.node(parent).state, target, TreeDirection::kForward,
+      const auto e = run.extender.extend(forward.node(parent).state, parent, target, TreeDirection::kForward,
                                          toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore, run.rng, run.stats);
       if (!e) continue;
       const int added = forward.add(parent, *e);

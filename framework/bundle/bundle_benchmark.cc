@@ -105,6 +105,59 @@ void BM_DistancesAndKeys(benchmark::State& state) {
 }
 BENCHMARK(BM_DistancesAndKeys);
 
+// diff_drive bundles of 10k, 100k and 1M edges, generated once.
+const EdgeBundle& diffDriveBundle(std::size_t edges) {
+  static std::map<std::size_t, EdgeBundle> bundles;
+  auto it = bundles.find(edges);
+  if (it == bundles.end()) it = bundles.emplace(edges, generateBundle(*testing::builtinSystem("diff_drive"), {edges, 1})).first;
+  return it->second;
+}
+
+// One exact beta_biased query as bboe asks it: rank 0 alone (the common case), or rank 0
+// and every skip rank for M = 20 (a wall in front of the target), over random node-target
+// pairs a few metres apart.
+template <bool kAllRanks>
+void BM_BiasedQuery(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle& bundle = diffDriveBundle(static_cast<std::size_t>(state.range(0)));
+  const BundleQuery query(bundle, *system);
+  BundleQueryWorkspace ws;
+  SplitMix64 rng(8);
+  std::vector<std::pair<State, State>> pairs;
+  for (int i = 0; i < 256; ++i) {
+    State x(3), target(3);
+    x << rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.1, 3.1);
+    target << x[0] + rng.uniform(-2.0, 2.0), x[1] + rng.uniform(-2.0, 2.0), rng.uniform(-3.1, 3.1);
+    pairs.emplace_back(x, target);
+  }
+  constexpr std::size_t kM = 20;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [x, target] = pairs[i++ % pairs.size()];
+    query.beginRanking(x, target, 0.0, EdgeDirection::kForward, ws);
+    benchmark::DoNotOptimize(query.rank(0, ws));
+    if (kAllRanks) {
+      const std::size_t skip = bundle.size() / kM;
+      for (std::size_t k = skip; k < bundle.size(); k += skip) benchmark::DoNotOptimize(query.rank(k, ws));
+    }
+  }
+  state.counters["bytes_per_edge"] = static_cast<double>(bundle.memoryBytes()) / static_cast<double>(bundle.size());
+}
+BENCHMARK(BM_BiasedQuery<false>)->Name("BM_BiasedQueryRankZero")->Arg(10000)->Arg(100000)->Arg(1000000);
+BENCHMARK(BM_BiasedQuery<true>)->Name("BM_BiasedQueryAllRanksM20")->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+
+// Building the two rank-0 indexes (forward and backward) of a bundle.
+void BM_PoseRankIndexBuild(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle& bundle = diffDriveBundle(static_cast<std::size_t>(state.range(0)));
+  const double* ends[3] = {bundle.endColumn(0), bundle.endColumn(1), bundle.endColumn(2)};
+  for (auto _ : state) {
+    for (int direction = 0; direction < 2; ++direction) benchmark::DoNotOptimize(PoseRankIndex(ends, bundle.size(), system->distanceWeights().data()));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(bundle.size()));
+}
+BENCHMARK(BM_PoseRankIndexBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
 // One edge applied in a cluttered world: placed float check (diff_drive) or re-integration.
 void BM_ExtendInClutter(benchmark::State& state) {
   const auto system = testing::builtinSystem(systemName(state));

@@ -11,12 +11,13 @@
 namespace bboe {
 namespace {
 
-// Both angles lie in [-pi, pi), so their difference needs at most one turn of correction;
-// the selects vectorise where std::fmod would not.
+// Both angles lie in [-pi, pi), so their difference needs at most one turn of correction.
+// Written without branches: random yaws would mispredict them, and the masks vectorise.
+// Adding or subtracting a zero turn leaves d's value as it is.
 inline double wrappedDifference(double a, double b) {
   constexpr double kPi = std::numbers::pi;
   const double d = a - b;
-  return d >= kPi ? d - 2.0 * kPi : (d < -kPi ? d + 2.0 * kPi : d);
+  return d - 2.0 * kPi * static_cast<double>(d >= kPi) + 2.0 * kPi * static_cast<double>(d < -kPi);
 }
 
 }  // namespace
@@ -145,9 +146,24 @@ double BundleQuery::squaredDistance(std::uint32_t edge, EdgeDirection direction,
   return out;
 }
 
-void BundleQuery::squaredDistances(const double* const* columns, const State& local_target,
-                                   const std::uint32_t* subset, std::size_t count, double* out) const {
+// AVX2 where the processor has it (no FMA, so the rounding is that of the scalar code).
+__attribute__((target_clones("avx2", "default"))) void BundleQuery::squaredDistances(
+    const double* const* columns, const State& local_target, const std::uint32_t* subset, std::size_t count,
+    double* out) const {
   const State& weights = system_->distanceWeights();
+  if (subset == nullptr && system_->stateDim() == kPoseDim && !is_angle_[0] && !is_angle_[1] && is_angle_[2]) {
+    // A pose-only state over every edge (diff_drive): one fused pass. The sum runs in the
+    // same order as below (0 + x term + y term + yaw term), so the distances are bit for bit
+    // those of squaredDistance().
+    const double tx = local_target[0], ty = local_target[1], tw = local_target[2];
+    const double wx = weights[0] * weights[0], wy = weights[1] * weights[1], ww = weights[2] * weights[2];
+    const double *cx = columns[0], *cy = columns[1], *cw = columns[2];
+    for (std::size_t j = 0; j < count; ++j) {
+      const double dx = cx[j] - tx, dy = cy[j] - ty, dw = wrappedDifference(cw[j], tw);
+      out[j] = ((0.0 + wx * dx * dx) + wy * dy * dy) + ww * dw * dw;
+    }
+    return;
+  }
   std::fill(out, out + count, 0.0);
   // One pass per component keeps each inner loop a simple stream the compiler vectorises.
   for (int c = 0; c < system_->stateDim(); ++c) {

@@ -1,6 +1,7 @@
 #include "framework/bundle/pose_rank_index.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
 #include <numbers>
@@ -52,8 +53,14 @@ void PoseRankIndex::nearest(const double target[3], std::size_t k, std::vector<P
   thread_local std::vector<double> distances;
   indices.resize(k);
   distances.resize(k);
-  for (const double yaw : images) {
-    const double query[3] = {weights_[0] * target[0], weights_[1] * target[1], weights_[2] * yaw};
+  for (int image = 0; image < 2; ++image) {
+    if (image == 1) {
+      // Every point's yaw lies in [-pi, pi), so in the second image it is at least pi - |t|
+      // from the target: that image is skipped when this cannot beat the first's k-th.
+      const double gap = weights_[2] * (std::numbers::pi - std::abs(target[2]));
+      if (gap * gap >= bound) break;
+    }
+    const double query[3] = {weights_[0] * target[0], weights_[1] * target[1], weights_[2] * images[image]};
     const std::size_t found = tree_->kd_tree.knnSearch(query, k, indices.data(), distances.data());
     for (std::size_t j = 0; j < found; ++j) out.push_back({indices[j], distances[j]});
     if (found == k && k < size()) bound = std::min(bound, distances[k - 1]);

@@ -8,8 +8,6 @@ namespace bboe {
 namespace {
 
 constexpr int kBucketBits = 12;
-// The float's exponent and leading mantissa bits (the sign bit is 0 for distances).
-inline std::uint32_t bucketOf(std::uint64_t key) { return static_cast<std::uint32_t>(key >> (64 - 1 - kBucketBits)) & ((1u << kBucketBits) - 1); }
 
 }  // namespace
 
@@ -18,7 +16,8 @@ std::uint64_t rankingKey(double squared_distance, std::uint32_t position) {
   return (static_cast<std::uint64_t>(distance_bits) << 32) | position;
 }
 
-void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
+// AVX2 where the processor has it: the key pass runs over every near edge.
+__attribute__((target_clones("avx2", "default"))) void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
   distances_ = squared_distances;
   edges_ = edges;
   count_ = count;
@@ -37,18 +36,21 @@ void RankedEdges::assign(const double* squared_distances, const std::uint32_t* e
     edges_ = sorted_edges_.data();
   }
   keys_.resize(count);
-  bucket_start_.assign((std::size_t{1} << kBucketBits) + 1, 0);
-  std::size_t smallest = 0;
+  std::uint64_t smallest = ~std::uint64_t{0};
+  std::uint64_t largest = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    keys_[i] = rankingKey(distances_[i], static_cast<std::uint32_t>(i));
-    ++bucket_start_[bucketOf(keys_[i]) + 1];
-    if (keys_[i] < keys_[smallest]) smallest = i;
+    const std::uint64_t key = rankingKey(distances_[i], static_cast<std::uint32_t>(i));
+    keys_[i] = key;
+    smallest = std::min(smallest, key);
+    largest = std::max(largest, key);
   }
+  smallest_bits_ = static_cast<std::uint32_t>(smallest >> 32);
+  largest_bits_ = static_cast<std::uint32_t>(largest >> 32);
   placed_.clear();
   bucketed_ = false;
   fully_sorted_ = false;
   if (count > 0) {
-    std::swap(keys_[0], keys_[smallest]);  // rank 0 in place: every other key is larger
+    std::swap(keys_[0], keys_[smallest & 0xFFFFFFFFu]);  // rank 0 in place: every other key is larger
     placed_.push_back(0);
   }
 }
@@ -72,6 +74,13 @@ RankedCandidate RankedEdges::rank(std::size_t k) {
 }
 
 void RankedEdges::distributeIntoBuckets() {
+  // Buckets split the span of the keys' float bits evenly, so they follow the distances
+  // actually present, however narrow their range.
+  int shift = 0;
+  while (((largest_bits_ - smallest_bits_) >> shift) >= (1u << kBucketBits)) ++shift;
+  const auto bucketOf = [this, shift](std::uint64_t key) { return (static_cast<std::uint32_t>(key >> 32) - smallest_bits_) >> shift; };
+  bucket_start_.assign((std::size_t{1} << kBucketBits) + 1, 0);
+  for (const std::uint64_t key : keys_) ++bucket_start_[bucketOf(key) + 1];
   for (std::size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
   bucket_next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
   scratch_.resize(count_);

@@ -1,11 +1,11 @@
 #pragma once
 // Near edges ranked by distance to a desired state, ranked lazily: BestPropUsingEdgeBundle
-// (paper Alg. 2) asks for rank 0, then N, 2N, ... Rank 0 is one minimum scan. The first other
-// rank distributes the keys into 4096 buckets by their leading float bits (exponent and four
-// mantissa bits: one pass, the histogram having been counted with the keys), which orders
-// the buckets; each rank is then one selection (std::nth_element) inside its bucket, between
-// the ranks already placed there. All M ranks of an expansion cost about two passes over the
-// keys plus M selections over a bucket each, never a full sort.
+// (paper Alg. 2) asks for rank 0, then N, 2N, ... Rank 0 is found in the pass that makes the
+// keys. The first other rank distributes the keys into 4096 buckets that split the span of
+// their float bits evenly (a counting pass and a scatter pass), which orders the buckets;
+// each rank is then one selection (std::nth_element) inside its bucket, between the ranks
+// already placed there. All M ranks of an expansion cost three passes over the keys plus M
+// selections over a few keys each, never a full sort.
 //
 // The keys are 64-bit integers: the distance rounded to float (whose bits order like its value
 // for non-negative numbers) above the candidate's position. Candidates are kept in ascending
@@ -65,6 +65,8 @@ class RankedEdges {
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> bucket_next_;
   bool bucketed_ = false;
+  std::uint32_t smallest_bits_ = 0;  // float bits of the smallest and largest distance
+  std::uint32_t largest_bits_ = 0;
   // Ranks whose key is in place (keys before are smaller, keys after larger), ascending.
   std::vector<std::size_t> placed_;
   bool fully_sorted_ = false;

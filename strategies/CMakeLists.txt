@@ -6,6 +6,7 @@ add_library(bboe_strategies STATIC
   selection/best_of_k.cc
   selection/full_boe.cc
   selection/random_single.cc
+  selection/rank_table_skip_n.cc
   search/search_tree.cc
   search/tree_search.cc
   search/unidirectional_search.cc

@@ -1,22 +1,49 @@
 #include "strategies/bundle_extender.h"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
 #include "framework/bundle/edge_propagator.h"
+#include "framework/bundle/rank_table.h"
 #include "strategies/selection/edge_selection.h"
 
 namespace bboe {
 namespace {
+
+// Ranks kept per rank-table cell; any further rank is computed exactly.
+constexpr std::size_t kRankTableRanks = 64;
+
+using RankTables = std::array<std::shared_ptr<const RankTable>, 2>;  // forward, backward
+
+SelectionOptions selectionOptionsOf(const BundleExtenderOptions& o) {
+  return {.skip_n = o.skip_n, .ranks_m = o.ranks_m, .best_of_k = o.best_of_k};
+}
+
+// The rank tables that the roles' strategies read, found or built for the bundle; none when
+// no strategy reads one or the bundle has non-pose components.
+RankTables rankTablesFor(const BundleRoles& roles, const BundleExtenderOptions& options, const BundleQuery& query) {
+  const SelectionOptions selection = selectionOptionsOf(options);
+  bool wanted = false;
+  for (const std::string* role : {&roles.explore, &roles.exploit, &roles.exploit_alternative, &roles.random}) {
+    wanted = wanted || makeEdgeSelection(*role, selection)->wantsRankTable();
+  }
+  if (!wanted || !RankTable::supports(query.bundle())) return {};
+  const auto skip = static_cast<std::size_t>(rankSkip(static_cast<int>(query.bundle().size()), selection));
+  return {sharedRankTable(query, EdgeDirection::kForward, skip, kRankTableRanks),
+          sharedRankTable(query, EdgeDirection::kBackward, skip, kRankTableRanks)};
+}
 
 // beta_near of one expansion, ranked by the bundle query only as far as the strategy asks.
 // TryEdge is the caller's callable, held by reference: no allocation per expansion.
 template <class TryEdge>
 class BundleCandidates final : public EdgeCandidates {
  public:
-  BundleCandidates(const BundleQuery& query, BundleQueryWorkspace& ws, PlannerStatistics& stats, TryEdge& try_edge)
-      : query_(query), ws_(ws), stats_(stats), try_edge_(try_edge) {}
+  BundleCandidates(const BundleQuery& query, BundleQueryWorkspace& ws, const RankTable* table, PlannerStatistics& stats,
+                   TryEdge& try_edge)
+      : query_(query), ws_(ws), table_(table), stats_(stats), try_edge_(try_edge) {}
 
   int size() const override { return static_cast<int>(query_.candidateCount(ws_)); }
   Candidate ranked(int k) override {
@@ -29,6 +56,12 @@ class BundleCandidates final : public EdgeCandidates {
     const RankedCandidate c = query_.at(static_cast<std::size_t>(i), ws_);
     return {c.edge, c.squared_distance};
   }
+  std::span<const std::uint32_t> tableRanks() override {
+    // A table ranks every edge of the bundle: it does not apply once edges are excluded.
+    if (table_ == nullptr || ws_.excluded != nullptr) return {};
+    PhaseTimer t(stats_.phases.selection_s);
+    return table_->lookup(query_.localTarget(ws_));
+  }
   std::optional<Expansion> tryEdge(std::uint32_t edge) override {
     std::optional<Expansion> e = try_edge_(edge);
     if (last_rank_ == 0) ++(e ? stats_.first_rank_successes : stats_.rank0_failures);
@@ -39,6 +72,7 @@ class BundleCandidates final : public EdgeCandidates {
  private:
   const BundleQuery& query_;
   BundleQueryWorkspace& ws_;
+  const RankTable* table_;
   PlannerStatistics& stats_;
   TryEdge& try_edge_;
   int last_rank_ = -1;
@@ -47,13 +81,14 @@ class BundleCandidates final : public EdgeCandidates {
 class BundleExtender final : public Extender {
  public:
   BundleExtender(const BundleExtenderOptions& options, const BundleRoles& roles, const EdgeBundle& bundle,
-                 const Scenario& scenario)
+                 const Scenario& scenario, RankTables tables)
       : options_(options),
+        tables_(std::move(tables)),
         system_(*scenario.system),
         bundle_(bundle),
         query_(bundle, system_),
         propagator_(system_, bundle, scenario.world) {
-    const SelectionOptions selection{.skip_n = options.skip_n, .ranks_m = options.ranks_m, .best_of_k = options.best_of_k};
+    const SelectionOptions selection = selectionOptionsOf(options);
     explore_ = makeEdgeSelection(roles.explore, selection);
     exploit_ = makeEdgeSelection(roles.exploit, selection);
     exploit_alternative_ = makeEdgeSelection(roles.exploit_alternative, selection);
@@ -79,7 +114,7 @@ class BundleExtender final : public Extender {
       if (tried) tried_now_.push_back(edge);
       return tryEdge(edge, node, direction, stats);
     };
-    BundleCandidates candidates(query_, ws_, stats, try_edge);
+    BundleCandidates candidates(query_, ws_, tables_[direction == TreeDirection::kForward ? 0 : 1].get(), stats, try_edge);
     std::optional<Expansion> expansion = selection->select(candidates, rng);
     // Marked after the expansion: the ranking read the list as it was when it began.
     if (tried) {
@@ -122,6 +157,7 @@ class BundleExtender final : public Extender {
   }
 
   BundleExtenderOptions options_;
+  RankTables tables_;
   std::vector<std::vector<std::uint32_t>> tried_[2];
   std::vector<std::uint32_t> tried_now_;
   const System& system_;
@@ -148,12 +184,18 @@ class BundleExtenderFactory final : public ExtenderFactory {
     params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
   }
 
-  // The default bundle is loaded (or generated) once per process; its indexes are built with it.
-  void prepare(const PlanningProblem& problem) const override { bundleOf(problem); }
+  // The default bundle is loaded (or generated) once per process, its indexes with it; rank
+  // tables are found or built for the bundle and kept for make().
+  void prepare(const PlanningProblem& problem) const override {
+    const EdgeBundle& bundle = bundleOf(problem);
+    prepared_bundle_ = &bundle;
+    prepared_tables_ = rankTablesFor(roles_, options_, BundleQuery(bundle, *problem.scenario->system));
+  }
 
   std::unique_ptr<Extender> make(const PlanningProblem& problem) const override {
     const EdgeBundle& bundle = bundleOf(problem);
-    return std::make_unique<BundleExtender>(options_, roles_, bundle, *problem.scenario);
+    if (prepared_bundle_ != &bundle) prepare(problem);  // setup was skipped: it runs inside the clock
+    return std::make_unique<BundleExtender>(options_, roles_, bundle, *problem.scenario, prepared_tables_);
   }
 
  private:
@@ -163,6 +205,8 @@ class BundleExtenderFactory final : public ExtenderFactory {
 
   BundleRoles roles_;
   BundleExtenderOptions options_;
+  mutable const EdgeBundle* prepared_bundle_ = nullptr;
+  mutable RankTables prepared_tables_;
 };
 
 }  // namespace

@@ -33,6 +33,8 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add(bundlePlanner("bboe", "bidirectional", bboe_roles, "BBoE (paper Alg. 1-3): bidirectional, beta_biased, and beta_random with probability 1 - k_bias when exploiting"));
   r.add(bundlePlanner("bboe_directed", "bidirectional", {.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "biased_skip_n"},
                       "beyond the paper: BBoE whose random forward expansions (Alg. 1 lines 29-31) use beta_biased toward the sample instead of Alg. 3"));
+  r.add(bundlePlanner("bboe_table", "bidirectional", {.explore = "rank_table_skip_n", .exploit = "rank_table_skip_n", .exploit_alternative = "random", .random = "random_single"},
+                      "beyond the paper: BBoE with beta_biased looked up in rank tables built at setup (pose-only systems; exact ranking elsewhere)"));
   r.add(bundlePlanner("bboe_uni", "unidirectional", bboe_roles, "ablation: BBoE's strategy on one goal-biased forward tree"));
   r.add(bundlePlanner("boe", "unidirectional", boe, "BoE: one goal-biased forward tree, every near edge propagated"));
   r.add(bundlePlanner("bboe_no_strategy", "bidirectional", no_strategy, "ablation: bidirectional, best of K = 100 random near edges"));

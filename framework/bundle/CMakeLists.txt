@@ -11,6 +11,7 @@ add_library(bboe_bundle STATIC
   edge_propagator.cc
   non_pose_index.cc
   pose_rank_index.cc
+  rank_table.cc
   ranked_edges.cc
 )
 target_link_libraries(bboe_bundle PUBLIC bboe_systems bboe_world bboe_solution Eigen3::Eigen TBB::tbb

@@ -65,6 +65,8 @@ class BundleQuery {
     return ws.every_edge ? bundle_->size() - (ws.excluded ? ws.excluded->size() : 0) : ws.near.size();
   }
   RankedCandidate rank(std::size_t k, BundleQueryWorkspace& ws) const;
+  // The target in the node's frame (angles wrapped), as the ranking sees it.
+  const State& localTarget(const BundleQueryWorkspace& ws) const { return ws.local_target; }
   // The i-th candidate in edge order, with its distance.
   RankedCandidate at(std::size_t i, const BundleQueryWorkspace& ws) const;
 

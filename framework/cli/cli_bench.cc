@@ -59,7 +59,7 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
   for (const std::string& name : args.planners) makeConfigured(name, args);  // bad names or params: exit 2 before any run
   std::optional<EdgeBundle> bundle;
   fmt::print("| scenario | planner | success | median time (s) | max time (s) | median cost | median iterations | us / iteration | "
-             "nn | selection | propagation | collision | rank-0 failures | median setup (s) |\n");
+             "nn | selection | propagation | collision | rank-0 failures | max setup (s) |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& scenario : scenarios) {
     PlanningProblem problem;
@@ -97,7 +97,7 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
                  times.size(), args.seeds, median(times), times.empty() ? -1.0 : *std::max_element(times.begin(), times.end()),
                  median(costs), median(iterations), all_iterations > 0 ? 1e6 * planning / all_iterations : 0.0,
                  share(phases.nearest_neighbour_s), share(phases.selection_s), share(phases.propagation_s),
-                 share(phases.collision_s), rank0, median(setups));
+                 share(phases.collision_s), rank0, *std::max_element(setups.begin(), setups.end()));
     }
   }
   return 0;

@@ -15,6 +15,7 @@ struct BidirectionalOptions {
   double p_exploit = 0.5;   // P(k): probability of an exploitation step (constant schedule)
   double gamma = 10.0;      // gamma of the shrinking radius r_k
   double delta_hr = 1.0;    // the largest r_k: how far reverse nodes focus the forward tree
+  bool pop_once = false;    // a popped forward node never re-enters the queue (the authors' code)
 };
 
 class BidirectionalSearch final : public TreeSearch {
@@ -24,6 +25,7 @@ class BidirectionalSearch final : public TreeSearch {
     params_.declare("p_exploit", &o_.p_exploit, 0.0, 1.0, "P(k): probability that an iteration exploits the reverse tree");
     params_.declare("gamma", &o_.gamma, 0.0, 1e6, "gamma of r_k = min(gamma (log|V_rev|/|V_rev|)^(1/(d+1)), delta_hr)");
     params_.declare("delta_hr", &o_.delta_hr, 0.0, 1e6, "delta_hr: the largest heuristic radius r_k");
+    params_.declare("pop_once", &o_.pop_once, "a popped forward node never re-enters the queue, as in the authors' code");
   }
 
  private:
@@ -115,7 +117,7 @@ class BidirectionalSearch final : public TreeSearch {
           if (top.key != queued_key[top.node]) continue;  // stale
           x_pop = top.node;
           queued_key[x_pop] = kNotQueued;
-          popped_key[x_pop] = top.key;
+          popped_key[x_pop] = o_.pop_once ? -kNotQueued : top.key;
         }
         if (x_pop >= 0) {
           int x_best = -1;

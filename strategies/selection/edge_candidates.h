@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "strategies/expansion.h"
 
@@ -23,6 +24,9 @@ class EdgeCandidates {
   virtual Candidate ranked(int k) = 0;
   // The i-th near edge in no particular order, 0 <= i < size().
   virtual Candidate at(int i) const = 0;
+  // beta_biased's skip ranks read from a rank table, best first, when the extender has one for
+  // this expansion; empty otherwise (then: ranked()).
+  virtual std::span<const std::uint32_t> tableRanks() { return {}; }
   // Propagates the edge (with collision checks); nullopt when its motion is invalid.
   virtual std::optional<Expansion> tryEdge(std::uint32_t edge) = 0;
 };

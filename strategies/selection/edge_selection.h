@@ -23,6 +23,8 @@ class EdgeSelection {
  public:
   virtual ~EdgeSelection() = default;
   virtual std::optional<Expansion> select(EdgeCandidates& candidates, Rng& rng) const = 0;
+  // Whether the extender should build rank tables for it at setup (rank_table_skip_n).
+  virtual bool wantsRankTable() const { return false; }
 };
 
 struct EdgeSelectionEntry {
@@ -37,6 +39,7 @@ EdgeSelectionEntry randomEdgesEntry();
 EdgeSelectionEntry bestOfKEntry();
 EdgeSelectionEntry fullBoeEntry();
 EdgeSelectionEntry randomSingleEntry();
+EdgeSelectionEntry rankTableSkipNEntry();
 
 const std::vector<EdgeSelectionEntry>& edgeSelections();
 // Throws InputError("strategy", name, ...) when unknown.

@@ -10,6 +10,7 @@ const std::vector<EdgeSelectionEntry>& edgeSelections() {
       bestOfKEntry(),
       fullBoeEntry(),
       randomSingleEntry(),
+      rankTableSkipNEntry(),
   };
   return entries;
 }

@@ -25,6 +25,7 @@ bboe_add_gtest(bboe_bundle_test
     default_bundle_test.cc
     edge_propagator_test.cc
     ranked_edges_test.cc
+    rank_table_test.cc
     bundle_test_support.cc
   LIBS bboe_bundle bboe_systems bboe_world
 )

@@ -2,6 +2,7 @@
 // a 1 000 000-edge file loaded < 1 s, distances over 10 000 edges < 20 us.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -10,6 +11,7 @@
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/bundle_test_support.h"
 #include "framework/bundle/edge_propagator.h"
+#include "framework/bundle/rank_table.h"
 #include "framework/core/random.h"
 
 namespace bboe {
@@ -157,6 +159,53 @@ void BM_PoseRankIndexBuild(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(bundle.size()));
 }
 BENCHMARK(BM_PoseRankIndexBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// One rank-table lookup, and the table's rank error: the exact rank of the edge it gives as
+// best, over the same random node-target pairs (M = 20).
+void BM_RankTableLookup(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle& bundle = diffDriveBundle(static_cast<std::size_t>(state.range(0)));
+  const BundleQuery query(bundle, *system);
+  const std::shared_ptr<const RankTable> table = sharedRankTable(query, EdgeDirection::kForward, bundle.size() / 20, 64);
+  SplitMix64 rng(8);
+  std::vector<State> targets;
+  for (int i = 0; i < 256; ++i) {
+    State target(3);
+    target << rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-3.1, 3.1);
+    targets.push_back(target);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(table->lookup(targets[i++ % targets.size()]));
+  // Rank error, outside the timed loop: position of the table's best in the exact ranking.
+  BundleQueryWorkspace ws;
+  std::vector<double> ranks;
+  for (const State& target : targets) {
+    query.rankNearEdges(State::Zero(3), target, 0.0, EdgeDirection::kForward, ws).sortAll();
+    const std::uint32_t best = table->lookup(target)[0];
+    for (std::size_t k = 0; k < ws.ranked.size(); ++k) {
+      if (ws.ranked.rank(k).edge == best) {
+        ranks.push_back(static_cast<double>(k));
+        break;
+      }
+    }
+  }
+  std::sort(ranks.begin(), ranks.end());
+  state.counters["median_rank_of_best"] = ranks[ranks.size() / 2];
+  state.counters["median_rank_per_mille"] = 1000.0 * ranks[ranks.size() / 2] / static_cast<double>(bundle.size());
+  state.counters["table_MB"] = static_cast<double>(2 * table->memoryBytes()) / 1e6;
+}
+BENCHMARK(BM_RankTableLookup)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// Building both directions' tables for M = 20 (what bboe_table's setup does).
+void BM_RankTableBuild(benchmark::State& state) {
+  const auto system = testing::builtinSystem("diff_drive");
+  const EdgeBundle& bundle = diffDriveBundle(static_cast<std::size_t>(state.range(0)));
+  const BundleQuery query(bundle, *system);
+  for (auto _ : state) {
+    for (EdgeDirection d : {EdgeDirection::kForward, EdgeDirection::kBackward}) benchmark::DoNotOptimize(RankTable(query, d, bundle.size() / 20, 64));
+  }
+}
+BENCHMARK(BM_RankTableBuild)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // One edge applied in a cluttered world: placed float check (diff_drive) or re-integration.
 void BM_ExtendInClutter(benchmark::State& state) {

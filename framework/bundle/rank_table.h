@@ -40,10 +40,11 @@ class RankTable {
   std::size_t ranksPerCell() const { return per_cell_; }
   std::size_t memoryBytes() const { return entries_.capacity() * sizeof(std::uint32_t); }
   static int cellCount() { return kRadiusBins * kBearingBins * kYawBins; }
-
- private:
+  // The cell of a frame-local target, and the target at a cell's centre.
   static int cellOf(double x, double y, double yaw);
   static State cellCentre(int cell);
+
+ private:
 
   std::size_t skip_;
   std::size_t per_cell_;

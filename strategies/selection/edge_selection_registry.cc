@@ -38,11 +38,36 @@ std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vect
 }
 
 void sampleDistinct(int n, int count, Rng& rng, std::vector<int>& out) {
-  out.resize(n);
-  for (int i = 0; i < n; ++i) out[i] = i;
-  count = std::min(count, n);
-  for (int i = 0; i < count; ++i) std::swap(out[i], out[i + rng.uniformIndex(n - i)]);
-  out.resize(count);
+  count = std::max(0, std::min(count, n));
+  out.resize(static_cast<std::size_t>(count));
+  // The partial Fisher-Yates shuffle of the identity [0, n), with only the entries its swaps
+  // displaced held (position, value): the same draws and picks as shuffling a full array, in
+  // O(count^2) instead of O(n), which matters at 1M near edges.
+  if (static_cast<long long>(count) * count >= n) {  // the plain shuffle is cheaper then
+    thread_local std::vector<int> all;
+    all.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
+    for (int i = 0; i < count; ++i) std::swap(all[static_cast<std::size_t>(i)], all[static_cast<std::size_t>(i) + rng.uniformIndex(n - i)]);
+    std::copy(all.begin(), all.begin() + count, out.begin());
+    return;
+  }
+  thread_local std::vector<std::pair<int, int>> displaced;
+  displaced.clear();
+  const auto slot = [](int position) -> std::pair<int, int>* {
+    for (auto& entry : displaced) {
+      if (entry.first == position) return &entry;
+    }
+    displaced.push_back({position, position});
+    return &displaced.back();
+  };
+  for (int i = 0; i < count; ++i) {
+    const int j = i + static_cast<int>(rng.uniformIndex(n - i));
+    std::pair<int, int>* a = slot(i);
+    std::pair<int, int>* b = slot(j);  // may reallocate: look a up again below
+    a = slot(i);
+    std::swap(a->second, b->second);
+    out[static_cast<std::size_t>(i)] = a->second;
+  }
 }
 
 }  // namespace bboe

@@ -128,3 +128,31 @@ TEST(EdgeSelectionRegistry, RejectsUnknownNames) {
 
 }  // namespace
 }  // namespace bboe
+
+namespace bboe {
+namespace {
+
+// The shuffle sampleDistinct must reproduce draw for draw: a partial Fisher-Yates over [0, n).
+std::vector<int> fullShuffleSample(int n, int count, Rng& rng) {
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
+  count = std::min(count, n);
+  for (int i = 0; i < count; ++i) std::swap(all[static_cast<std::size_t>(i)], all[static_cast<std::size_t>(i) + rng.uniformIndex(n - i)]);
+  all.resize(static_cast<std::size_t>(count));
+  return all;
+}
+
+TEST(SampleDistinct, DrawsWhatAFullShuffleDrawsAtAnySize) {
+  for (const int n : {1, 7, 100, 10000, 1000000}) {
+    for (const int count : {0, 1, 5, 20, 100, 2000}) {
+      Rng a(static_cast<std::uint64_t>(n * 31 + count)), b(static_cast<std::uint64_t>(n * 31 + count));
+      std::vector<int> picks;
+      sampleDistinct(n, count, a, picks);
+      EXPECT_EQ(picks, fullShuffleSample(n, count, b)) << "n " << n << " count " << count;
+      EXPECT_EQ(a.uniform01(), b.uniform01()) << "the streams must stay in step";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bboe

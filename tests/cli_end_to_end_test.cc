@@ -120,3 +120,47 @@ TEST_F(Cli, ListNamesEveryPlannerWithItsParameters) {
 
 }  // namespace
 }  // namespace bboe::test
+
+namespace bboe::test {
+namespace {
+
+// bboe_table's rank tables are cached in the bundle cache folder: a second process reads
+// them (and plans exactly as the first did), and a damaged file is rebuilt, never used.
+TEST_F(Cli, RankTablesAreCachedOnDiskAndRebuiltWhenDamaged) {
+  const fs::path cache = kWork / "table_cache";
+  fs::create_directories(cache);
+  const char* previous = std::getenv("BBOE_CACHE_DIR");
+  const std::string restore = previous ? previous : "";
+  ::setenv("BBOE_CACHE_DIR", cache.c_str(), 1);
+  const fs::path bundle = kWork / "table.bboe";
+  ASSERT_EQ(bboe({"bundle", "generate", "--system", "diff_drive", "--edges", "2000", "--seed", "4", "-o", bundle.string()}), 0) << output();
+  const auto plan = [&](const std::string& out) {
+    return bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe_table", "--bundle", bundle.string(), "--seed", "3",
+                 "--max-iterations", "20000", "--time-limit", "60", "--out", (kWork / out).string()});
+  };
+  ASSERT_EQ(plan("first.json"), 0) << output();
+  std::vector<fs::path> tables;
+  for (const auto& entry : fs::directory_iterator(cache)) {
+    if (entry.path().filename().string().rfind("rank-table-", 0) == 0) tables.push_back(entry.path());
+  }
+  ASSERT_EQ(tables.size(), 2u);  // forward and backward
+  ASSERT_EQ(plan("second.json"), 0) << output();
+  // Damage one table: the planner must rebuild it and plan the same again.
+  { std::fstream(tables[0], std::ios::in | std::ios::out | std::ios::binary).seekp(64).put('\x7f'); }
+  ASSERT_EQ(plan("third.json"), 0) << output();
+  const auto segments = [&](const std::string& name) {
+    std::ifstream in(kWork / name);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    const auto begin = s.find("\"segments\"");
+    return s.substr(begin, s.find("\"setup_time_s\"") - begin);  // the path; timings follow
+  };
+  EXPECT_EQ(segments("first.json"), segments("second.json"));
+  EXPECT_EQ(segments("first.json"), segments("third.json"));
+  if (previous) ::setenv("BBOE_CACHE_DIR", restore.c_str(), 1);
+  else ::unsetenv("BBOE_CACHE_DIR");
+}
+
+}  // namespace
+}  // namespace bboe::test

@@ -1,11 +1,18 @@
 #include "framework/bundle/rank_table.h"
 
 #include "framework/bundle/checksum.h"
+#include "framework/bundle/default_bundle.h"
+#include "framework/solution/solution.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <fmt/core.h>
+
 #include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -60,17 +67,81 @@ RankTable::RankTable(const BundleQuery& query, EdgeDirection direction, std::siz
   });
 }
 
+namespace {
+
+constexpr char kTableMagic[8] = {'B', 'B', 'O', 'E', 'R', 'T', '1', '\n'};
+
+// The file layout (host byte order, as written on this machine): magic, then key, edges,
+// skip, ranks per cell and cells as 64-bit words, the entries, and their checksum.
+struct TableHeader {
+  char magic[8];
+  std::uint64_t key, edges, skip, per_cell, cells;
+};
+
+std::shared_ptr<const RankTable> readTable(const std::filesystem::path& path, const TableHeader& expected) {
+  std::ifstream in(path, std::ios::binary);
+  TableHeader header{};
+  if (!in.read(reinterpret_cast<char*>(&header), sizeof(header))) return nullptr;
+  if (std::memcmp(&header, &expected, sizeof(header)) != 0) return nullptr;
+  std::vector<std::uint32_t> entries(header.per_cell * header.cells);
+  std::uint64_t checksum = 0;
+  if (!in.read(reinterpret_cast<char*>(entries.data()), static_cast<std::streamsize>(entries.size() * sizeof(std::uint32_t))) ||
+      !in.read(reinterpret_cast<char*>(&checksum), sizeof(checksum))) {
+    return nullptr;
+  }
+  if (checksum != bundleChecksum(entries.data(), entries.size() * sizeof(std::uint32_t))) return nullptr;
+  for (const std::uint32_t e : entries) {
+    if (e >= header.edges) return nullptr;
+  }
+  return std::make_shared<const RankTable>(header.skip, header.per_cell, std::move(entries));
+}
+
+void writeTable(const std::filesystem::path& path, const TableHeader& header, const RankTable& table) {
+  std::string bytes(reinterpret_cast<const char*>(&header), sizeof(header));
+  const std::vector<std::uint32_t>& entries = table.entries();
+  bytes.append(reinterpret_cast<const char*>(entries.data()), entries.size() * sizeof(std::uint32_t));
+  const std::uint64_t checksum = bundleChecksum(entries.data(), entries.size() * sizeof(std::uint32_t));
+  bytes.append(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+  std::error_code error;
+  std::filesystem::create_directories(path.parent_path(), error);
+  try {
+    writeFileAtomically(path.string(), bytes);
+  } catch (const std::exception&) {
+    // An unwritable cache only costs the next process a rebuild.
+  }
+}
+
+}  // namespace
+
 std::shared_ptr<const RankTable> sharedRankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip,
                                                  std::size_t max_ranks) {
   const EdgeBundle& bundle = query.bundle();
   const std::size_t bytes = bundle.size() * static_cast<std::size_t>(bundle.stateDim()) * sizeof(double);
   const double* ranked = direction == EdgeDirection::kForward ? bundle.endColumn(0) : bundle.startInEndFrameColumn(0);
-  const auto key = std::make_tuple(bundleChecksum(ranked, bytes), bundle.size(), direction, skip, max_ranks);
+  const State& weights = query.system().distanceWeights();
+  const std::uint64_t content[4] = {bundleChecksum(ranked, bytes), bundleChecksum(weights.data(), sizeof(double) * weights.size()),
+                                    direction == EdgeDirection::kForward ? 0u : 1u,
+                                    static_cast<std::uint64_t>(RankTable::cellCount())};
+  TableHeader header{};
+  std::memcpy(header.magic, kTableMagic, sizeof(kTableMagic));
+  header.key = bundleChecksum(content, sizeof(content));
+  header.edges = bundle.size();
+  header.skip = std::max<std::size_t>(skip, 1);
+  header.per_cell = std::min(max_ranks, bundle.size() == 0 ? 0 : (bundle.size() - 1) / header.skip + 1);
+  header.cells = static_cast<std::uint64_t>(RankTable::cellCount());
+
   static std::mutex mutex;
-  static std::map<decltype(key), std::shared_ptr<const RankTable>> tables;
+  static std::map<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t>, std::shared_ptr<const RankTable>> tables;
   std::lock_guard<std::mutex> lock(mutex);
-  auto& table = tables[key];
-  if (!table) table = std::make_shared<const RankTable>(query, direction, skip, max_ranks);
+  auto& table = tables[{header.key, header.edges, header.skip, header.per_cell}];
+  if (table) return table;
+  const std::filesystem::path path =
+      bundleCacheDirectory() / fmt::format("rank-table-{:016x}-n{}-s{}-r{}.bin", header.key, header.edges, header.skip, header.per_cell);
+  table = readTable(path, header);
+  if (!table) {
+    table = std::make_shared<const RankTable>(query, direction, skip, max_ranks);
+    writeTable(path, header, *table);
+  }
   return table;
 }
 

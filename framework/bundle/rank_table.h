@@ -31,6 +31,10 @@ class RankTable {
 
   // Ranks 0, skip, 2 skip, ... below |bundle|, at most `max_ranks` of them, per cell.
   RankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip, std::size_t max_ranks);
+  // A table read back from a file (sharedRankTable's cache): entries cell after cell.
+  RankTable(std::size_t skip, std::size_t per_cell, std::vector<std::uint32_t> entries)
+      : skip_(skip), per_cell_(per_cell), entries_(std::move(entries)) {}
+  const std::vector<std::uint32_t>& entries() const { return entries_; }
 
   // The precomputed skip ranks for a target at `local_target` (in the node's frame, angles
   // wrapped), best first.
@@ -52,8 +56,11 @@ class RankTable {
 };
 
 // The process's tables, built once per bundle content, direction, skip and rank count
-// (thread-safe). The key hashes the columns the ranking reads, so a bundle reloaded at the
-// same address is never served another's table.
+// (thread-safe). The key hashes the columns the ranking reads and the distance weights, so a
+// bundle reloaded at the same address is never served another's table. Built tables are also
+// kept in the bundle cache folder (default_bundle.h) as "rank-table-<key>.bin" (written
+// atomically, checksummed; a damaged or foreign file is rebuilt), so later processes only
+// read them.
 std::shared_ptr<const RankTable> sharedRankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip,
                                                  std::size_t max_ranks);
 

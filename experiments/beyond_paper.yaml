@@ -5,6 +5,7 @@ scenarios: [scenarios/easy.yaml, scenarios/medium.yaml, scenarios/hard.yaml, sce
 planners:
   - {name: bboe}
   - {name: bboe_directed}
+  - {name: bboe_table}
   - {name: gbrrt}
   - {name: rrt}
 trials: 20

@@ -121,7 +121,7 @@ void StateKdTree::withinRadius(const State& x, double radius, std::vector<int>& 
   impl_->embed(x, q);
   // nanoflann keeps points strictly inside its (squared) radius; the nudge includes the boundary.
   const double r_sq = radius * radius * (1.0 + 1e-12) + 1e-300;
-  std::vector<std::pair<std::uint32_t, double>> hits;
+  thread_local std::vector<std::pair<std::uint32_t, double>> hits;  // no allocation per query
   impl_->forEachImage(q, radius, [&](const double* image) {
     nanoflann::RadiusResultSet<double, std::uint32_t> result(r_sq, hits);
     impl_->index.findNeighbors(result, image, nanoflann::SearchParams());

@@ -41,9 +41,9 @@ RankTables rankTablesFor(const BundleRoles& roles, const BundleExtenderOptions& 
 template <class TryEdge>
 class BundleCandidates final : public EdgeCandidates {
  public:
-  BundleCandidates(const BundleQuery& query, BundleQueryWorkspace& ws, const RankTable* table, PlannerStatistics& stats,
-                   TryEdge& try_edge)
-      : query_(query), ws_(ws), table_(table), stats_(stats), try_edge_(try_edge) {}
+  BundleCandidates(const BundleQuery& query, BundleQueryWorkspace& ws, const RankTable* table, std::size_t role_slot,
+                   PlannerStatistics& stats, TryEdge& try_edge)
+      : query_(query), ws_(ws), table_(table), role_slot_(role_slot), stats_(stats), try_edge_(try_edge) {}
 
   int size() const override { return static_cast<int>(query_.candidateCount(ws_)); }
   Candidate ranked(int k) override {
@@ -64,7 +64,11 @@ class BundleCandidates final : public EdgeCandidates {
   }
   std::optional<Expansion> tryEdge(std::uint32_t edge) override {
     std::optional<Expansion> e = try_edge_(edge);
-    if (last_rank_ == 0) ++(e ? stats_.first_rank_successes : stats_.rank0_failures);
+    if (last_rank_ == 0) {
+      ++(e ? stats_.first_rank_successes : stats_.rank0_failures);
+      ++stats_.rank0_tries_by_role[role_slot_];
+      if (!e) ++stats_.rank0_failures_by_role[role_slot_];
+    }
     last_rank_ = -1;
     return e;
   }
@@ -73,6 +77,7 @@ class BundleCandidates final : public EdgeCandidates {
   const BundleQuery& query_;
   BundleQueryWorkspace& ws_;
   const RankTable* table_;
+  std::size_t role_slot_;  // index into PlannerStatistics::kRank0Roles
   PlannerStatistics& stats_;
   TryEdge& try_edge_;
   int last_rank_ = -1;
@@ -114,7 +119,8 @@ class BundleExtender final : public Extender {
       if (tried) tried_now_.push_back(edge);
       return tryEdge(edge, node, direction, stats);
     };
-    BundleCandidates candidates(query_, ws_, tables_[direction == TreeDirection::kForward ? 0 : 1].get(), stats, try_edge);
+    const std::size_t role_slot = direction == TreeDirection::kBackward ? 3 : role == ExtendRole::kExploit ? 1 : role == ExtendRole::kRandom ? 2 : 0;
+    BundleCandidates candidates(query_, ws_, tables_[direction == TreeDirection::kForward ? 0 : 1].get(), role_slot, stats, try_edge);
     std::optional<Expansion> expansion = selection->select(candidates, rng);
     // Marked after the expansion: the ranking read the list as it was when it began.
     if (tried) {

@@ -23,6 +23,11 @@ nlohmann::json PlannerStatistics::toJson() const {
       {"time_propagation_s", phases.propagation_s},
       {"time_collision_s", phases.collision_s},
   };
+  nlohmann::json by_role = nlohmann::json::object();
+  for (std::size_t r = 0; r < kRank0Roles.size(); ++r) {
+    if (rank0_tries_by_role[r] > 0) by_role[kRank0Roles[r]] = {{"tries", rank0_tries_by_role[r]}, {"failures", rank0_failures_by_role[r]}};
+  }
+  if (!by_role.empty()) j["rank0_by_role"] = std::move(by_role);
   if (!cost_over_time.empty()) {
     nlohmann::json samples = nlohmann::json::array();
     for (const CostSample& s : cost_over_time) samples.push_back({s.time_s, s.cost});
@@ -54,6 +59,14 @@ PlannerStatistics PlannerStatistics::fromJson(const nlohmann::json& j) {
   read("time_selection_s", s.phases.selection_s);
   read("time_propagation_s", s.phases.propagation_s);
   read("time_collision_s", s.phases.collision_s);
+  if (j.contains("rank0_by_role") && j["rank0_by_role"].is_object()) {
+    for (std::size_t r = 0; r < kRank0Roles.size(); ++r) {
+      const auto it = j["rank0_by_role"].find(kRank0Roles[r]);
+      if (it == j["rank0_by_role"].end() || !it->is_object()) continue;
+      if (it->contains("tries") && (*it)["tries"].is_number()) s.rank0_tries_by_role[r] = (*it)["tries"].get<std::uint64_t>();
+      if (it->contains("failures") && (*it)["failures"].is_number()) s.rank0_failures_by_role[r] = (*it)["failures"].get<std::uint64_t>();
+    }
+  }
   if (j.contains("cost_over_time") && j["cost_over_time"].is_array()) {
     for (const auto& sample : j["cost_over_time"]) s.cost_over_time.push_back({sample.at(0).get<double>(), sample.at(1).get<double>()});
   }

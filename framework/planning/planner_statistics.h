@@ -1,6 +1,7 @@
 #pragma once
 // What every planner reports for every run, including where the time went.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -35,9 +36,13 @@ struct PlannerStatistics {
   std::uint64_t random_steps = 0;
   std::uint64_t exploit_successes = 0;
   std::uint64_t exploit_failures = 0;
-  // Ranked bundle expansions: the best edge (rank 0) valid, or tried and invalid.
+  // Ranked bundle expansions: the best edge (rank 0) valid, or tried and invalid; in total and
+  // per kind of expansion (kRank0Roles).
   std::uint64_t first_rank_successes = 0;
   std::uint64_t rank0_failures = 0;
+  static constexpr std::array<const char*, 4> kRank0Roles = {"forward_explore", "forward_exploit", "forward_random", "reverse"};
+  std::array<std::uint64_t, 4> rank0_tries_by_role{};
+  std::array<std::uint64_t, 4> rank0_failures_by_role{};
   PhaseTimes phases;
   std::vector<CostSample> cost_over_time;  // for planners that improve their solution
 

@@ -60,6 +60,24 @@ TEST(BidirectionalSearch, EveryIterationTakesOneForwardRole) {
   }
 }
 
+TEST(BidirectionalSearch, RankZeroOutcomesAreCountedPerRoleAndSurviveJson) {
+  const PlannerStatistics st = plan("bboe", "medium", 3, 600).statistics;
+  std::uint64_t tries = 0, failures = 0;
+  for (std::size_t r = 0; r < PlannerStatistics::kRank0Roles.size(); ++r) {
+    tries += st.rank0_tries_by_role[r];
+    failures += st.rank0_failures_by_role[r];
+    EXPECT_LE(st.rank0_failures_by_role[r], st.rank0_tries_by_role[r]);
+  }
+  EXPECT_EQ(tries, st.first_rank_successes + st.rank0_failures);
+  EXPECT_EQ(failures, st.rank0_failures);
+  EXPECT_GT(st.rank0_tries_by_role[3], 0u);  // the reverse tree ranks at every expansion
+  EXPECT_GT(st.rank0_tries_by_role[1], 0u);  // and exploitation does
+  EXPECT_EQ(st.rank0_tries_by_role[2], 0u);  // bboe's random steps (Alg. 3) never rank
+  const PlannerStatistics back = PlannerStatistics::fromJson(st.toJson());
+  EXPECT_EQ(back.rank0_tries_by_role, st.rank0_tries_by_role);
+  EXPECT_EQ(back.rank0_failures_by_role, st.rank0_failures_by_role);
+}
+
 TEST(BidirectionalSearch, PExploitZeroNeverExploits) {
   const PlannerStatistics st = plan("bboe", "medium", 2, 300, {{"p_exploit", "0"}}).statistics;
   EXPECT_EQ(st.exploit_steps, 0u);

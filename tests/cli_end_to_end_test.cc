@@ -112,6 +112,29 @@ TEST_F(Cli, BenchPrintsOneRowPerScenarioAndPlanner) {
   EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "nope"}), 2);
 }
 
+TEST_F(Cli, BenchTakesParametersPerPlannerAndABundleFile) {
+  const fs::path bundle = kWork / "bench.bboe";
+  ASSERT_EQ(bboe({"bundle", "generate", "--system", "diff_drive", "--edges", "500", "--seed", "2", "-o", bundle.string()}), 0) << output();
+  // "planner:key=value" reaches that planner only: rrt has no M and must not be given it.
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "bboe", "--planner", "rrt", "--param", "bboe:M=5",
+                  "--bundle", bundle.string(), "--seeds", "2"}),
+            0)
+      << output();
+  EXPECT_NE(output().find("| easy | bboe | 2/2 |"), std::string::npos) << output();
+  EXPECT_NE(output().find("| easy | rrt | 2/2 |"), std::string::npos) << output();
+  // A parameter for every planner that one of them lacks, or a value out of range: exit 2, before any run.
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "bboe", "--planner", "rrt", "--param", "M=5", "--seeds", "1"}), 2);
+  EXPECT_NE(output().find("M"), std::string::npos) << output();
+  EXPECT_EQ(output().find("| easy |"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--param", "k_bias=2", "--seeds", "1"}), 2) << output();
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--bundle", (kWork / "missing.bboe").string(), "--seeds", "1"}), 2) << output();
+  EXPECT_EQ(output().find("| scenario"), std::string::npos) << output();
+  // A diff_drive bundle for a unicycle scenario: refused before the table starts.
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", kScenarios + "unicycle.yaml", "--bundle", bundle.string(), "--seeds", "1"}), 2);
+  EXPECT_NE(output().find("unicycle"), std::string::npos) << output();
+  EXPECT_EQ(output().find("| scenario"), std::string::npos) << output();
+}
+
 TEST_F(Cli, ListNamesEveryPlannerWithItsParameters) {
   EXPECT_EQ(bboe({"list"}), 0);
   for (const char* name : {"diff_drive", "biased_skip_n", "bidirectional", "bboe", "gbrrt", "rrt_star", "k_bias"})

@@ -57,14 +57,24 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
   std::vector<Scenario> scenarios;
   for (const std::string& path : args.scenarios) scenarios.push_back(loadScenario(path, *ctx.systems));
   for (const std::string& name : args.planners) makeConfigured(name, args);  // bad names or params: exit 2 before any run
+  // The bundle is read (and checked against every scenario's system) before anything is printed.
   std::optional<EdgeBundle> bundle;
+  PlanningProblem with_bundle;
+  useBundleFile(args.bundle, *scenarios.front().system, bundle, with_bundle);
+  for (const Scenario& scenario : scenarios) {
+    if (bundle && scenario.system->name() != bundle->identity().system_name) {
+      throw InputError(args.bundle, "system", fmt::format("is a {} bundle; scenario {} uses {}", bundle->identity().system_name,
+                                                          scenario.name, scenario.system->name()));
+    }
+  }
   fmt::print("| scenario | planner | success | median time (s) | max time (s) | median cost | median iterations | us / iteration | "
              "nn | selection | propagation | collision | rank-0 failures | max setup (s) |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& scenario : scenarios) {
     PlanningProblem problem;
     problem.scenario = &scenario;
-    useBundleFile(args.bundle, *scenario.system, bundle, problem);
+    problem.bundle = with_bundle.bundle;
+    problem.bundle_label = with_bundle.bundle_label;
     for (const std::string& name : args.planners) {
       std::vector<double> times, costs, iterations, setups;
       PhaseTimes phases;

@@ -39,6 +39,8 @@ add_subdirectory(framework)
 add_subdirectory(systems)
 add_subdirectory(strategies)
 add_subdirectory(experiments)
+# The command line sits above every library it drives: framework, strategies and experiments.
+add_subdirectory(cli)
 add_subdirectory(tests)
 
 # The one library every executable, test and benchmark links.
@@ -46,5 +48,5 @@ add_library(bboe_all INTERFACE)
 target_link_libraries(bboe_all INTERFACE bboe_framework bboe_systems bboe_strategies bboe_experiments)
 add_library(bboe::bboe ALIAS bboe_all)
 
-add_executable(bboe framework/cli/main.cc)
+add_executable(bboe cli/main.cc)
 target_link_libraries(bboe PRIVATE bboe_cli)

@@ -7,7 +7,6 @@ add_subdirectory(drawing)
 add_subdirectory(bundle)
 add_subdirectory(planning)
 add_subdirectory(smoothing)
-add_subdirectory(cli)
 
 add_library(bboe_framework INTERFACE)
 target_link_libraries(bboe_framework INTERFACE bboe_world bboe_scenario bboe_solution bboe_validation bboe_drawing bboe_bundle bboe_planning bboe_smoothing)

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/scenario/scenario.h"
 #include "framework/smoothing/smoother.h"
 #include "framework/solution/solution.h"

@@ -8,7 +8,7 @@
 
 #include "framework/bundle/bundle_file.h"
 #include "framework/bundle/bundle_generator.h"
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/svg.h"
 #include "systems/system_registry.h"

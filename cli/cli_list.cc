@@ -1,6 +1,6 @@
 #include <fmt/core.h>
 
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/planning/planner_registry.h"
 #include "strategies/search/tree_search.h"
 #include "strategies/selection/edge_selection.h"

@@ -1,4 +1,4 @@
-#include "framework/cli/planner_arguments.h"
+#include "cli/planner_arguments.h"
 
 #include "framework/bundle/bundle_file.h"
 #include "framework/core/input_error.h"

@@ -7,7 +7,7 @@
 #include "experiments/ompl_log_export.h"
 #include "experiments/report_runner.h"
 #include "experiments/sweep.h"
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 
 namespace bboe {
 namespace {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/drawing/scenario_drawing.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/scenario.h"

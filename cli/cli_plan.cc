@@ -2,8 +2,8 @@
 
 #include <map>
 
-#include "framework/cli/cli_context.h"
-#include "framework/cli/planner_arguments.h"
+#include "cli/cli_context.h"
+#include "cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/scenario_drawing.h"
 #include "framework/planning/planner_registry.h"

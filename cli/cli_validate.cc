@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/scenario/scenario.h"
 #include "framework/solution/solution.h"
 #include "framework/validation/validator.h"

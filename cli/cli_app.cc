@@ -6,7 +6,7 @@
 #include <memory>
 #include <thread>
 
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 #include "framework/core/input_error.h"
 #include "systems/system_registry.h"
 

@@ -1,3 +1,3 @@
-#include "framework/cli/cli_context.h"
+#include "cli/cli_context.h"
 
 int main(int argc, char** argv) { return bboe::runCli(argc, argv); }

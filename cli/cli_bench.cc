@@ -6,8 +6,8 @@
 #include <memory>
 #include <optional>
 
-#include "framework/cli/cli_context.h"
-#include "framework/cli/planner_arguments.h"
+#include "cli/cli_context.h"
+#include "cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/scenario/scenario.h"

@@ -8,6 +8,7 @@
 
 #include "cli/cli_context.h"
 #include "cli/planner_arguments.h"
+#include "framework/bundle/bundle_identity_check.h"
 #include "framework/core/input_error.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/scenario/scenario.h"
@@ -62,10 +63,7 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
   PlanningProblem with_bundle;
   useBundleFile(args.bundle, *scenarios.front().system, bundle, with_bundle);
   for (const Scenario& scenario : scenarios) {
-    if (bundle && scenario.system->name() != bundle->identity().system_name) {
-      throw InputError(args.bundle, "system", fmt::format("is a {} bundle; scenario {} uses {}", bundle->identity().system_name,
-                                                          scenario.name, scenario.system->name()));
-    }
+    if (bundle) requireBundleMatches(bundle->identity(), *scenario.system, args.bundle);
   }
   fmt::print("| scenario | planner | success | median time (s) | max time (s) | median cost | median iterations | us / iteration | "
              "nn | selection | propagation | collision | rank-0 failures | max setup (s) |\n");

@@ -1,27 +1,25 @@
 #include "framework/bundle/rank_table.h"
 
-#include "framework/bundle/checksum.h"
-#include "framework/bundle/default_bundle.h"
-#include "framework/solution/solution.h"
-
+#include <fmt/core.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include <fmt/core.h>
-
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <tuple>
-#include <cmath>
 #include <numbers>
+#include <tuple>
+
+#include "framework/bundle/checksum.h"
+#include "framework/bundle/default_bundle.h"
+#include "framework/solution/solution.h"
 
 namespace bboe {
 namespace {
-
 
 int binOf(double value, double lower, double upper, int bins) {
   const int b = static_cast<int>(std::floor((value - lower) / (upper - lower) * bins));
@@ -29,45 +27,6 @@ int binOf(double value, double lower, double upper, int bins) {
 }
 
 double centreOf(int bin, double lower, double upper, int bins) { return lower + (bin + 0.5) * (upper - lower) / bins; }
-
-}  // namespace
-
-int RankTable::cellOf(double x, double y, double yaw) {
-  const double log_min = std::log(kMinRadius), log_max = std::log(kMaxRadius);
-  const double r = std::hypot(x, y);
-  const int radius = binOf(std::log(std::max(r, kMinRadius)), log_min, log_max, kRadiusBins);
-  const int bearing = binOf(std::atan2(y, x), -std::numbers::pi, std::numbers::pi, kBearingBins);
-  const int turn = binOf(yaw, -std::numbers::pi, std::numbers::pi, kYawBins);
-  return (radius * kBearingBins + bearing) * kYawBins + turn;
-}
-
-State RankTable::cellCentre(int cell) {
-  const int turn = cell % kYawBins;
-  const int bearing = (cell / kYawBins) % kBearingBins;
-  const int radius = cell / (kYawBins * kBearingBins);
-  const double r = std::exp(centreOf(radius, std::log(kMinRadius), std::log(kMaxRadius), kRadiusBins));
-  const double phi = centreOf(bearing, -std::numbers::pi, std::numbers::pi, kBearingBins);
-  State centre(3);
-  centre << r * std::cos(phi), r * std::sin(phi), centreOf(turn, -std::numbers::pi, std::numbers::pi, kYawBins);
-  return centre;
-}
-
-RankTable::RankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip, std::size_t max_ranks)
-    : skip_(std::max<std::size_t>(skip, 1)) {
-  const std::size_t n = query.bundle().size();
-  per_cell_ = std::min(max_ranks, n == 0 ? 0 : (n - 1) / skip_ + 1);
-  entries_.resize(static_cast<std::size_t>(cellCount()) * per_cell_);
-  tbb::enumerable_thread_specific<BundleQueryWorkspace> workspaces;
-  const State origin = State::Zero(3);
-  tbb::parallel_for(0, cellCount(), [&](int cell) {
-    BundleQueryWorkspace& ws = workspaces.local();
-    query.beginRanking(origin, cellCentre(cell), 0.0, direction, ws);
-    std::uint32_t* out = entries_.data() + static_cast<std::size_t>(cell) * per_cell_;
-    for (std::size_t j = 0; j < per_cell_; ++j) out[j] = query.rank(j * skip_, ws).edge;
-  });
-}
-
-namespace {
 
 constexpr char kTableMagic[8] = {'B', 'B', 'O', 'E', 'R', 'T', '1', '\n'};
 
@@ -77,6 +36,7 @@ struct TableHeader {
   char magic[8];
   std::uint64_t key, edges, skip, per_cell, cells;
 };
+
 
 std::shared_ptr<const RankTable> readTable(const std::filesystem::path& path, const TableHeader& expected) {
   std::ifstream in(path, std::ios::binary);
@@ -113,6 +73,39 @@ void writeTable(const std::filesystem::path& path, const TableHeader& header, co
 
 }  // namespace
 
+int RankTable::cellOf(double x, double y, double yaw) {
+  const double log_min = std::log(kMinRadius), log_max = std::log(kMaxRadius);
+  const double r = std::hypot(x, y);
+  const int radius = binOf(std::log(std::max(r, kMinRadius)), log_min, log_max, kRadiusBins);
+  const int bearing = binOf(std::atan2(y, x), -std::numbers::pi, std::numbers::pi, kBearingBins);
+  const int turn = binOf(yaw, -std::numbers::pi, std::numbers::pi, kYawBins);
+  return (radius * kBearingBins + bearing) * kYawBins + turn;
+}
+
+State RankTable::cellCentre(int cell) {
+  const int turn = cell % kYawBins;
+  const int bearing = (cell / kYawBins) % kBearingBins;
+  const int radius = cell / (kYawBins * kBearingBins);
+  const double r = std::exp(centreOf(radius, std::log(kMinRadius), std::log(kMaxRadius), kRadiusBins));
+  const double phi = centreOf(bearing, -std::numbers::pi, std::numbers::pi, kBearingBins);
+  State centre(3);
+  centre << r * std::cos(phi), r * std::sin(phi), centreOf(turn, -std::numbers::pi, std::numbers::pi, kYawBins);
+  return centre;
+}
+
+RankTable::RankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip, std::size_t max_ranks)
+    : skip_(std::max<std::size_t>(skip, 1)), per_cell_(ranksPerCell(query.bundle().size(), skip, max_ranks)) {
+  entries_.resize(static_cast<std::size_t>(cellCount()) * per_cell_);
+  tbb::enumerable_thread_specific<BundleQueryWorkspace> workspaces;
+  const State origin = State::Zero(3);
+  tbb::parallel_for(0, cellCount(), [&](int cell) {
+    BundleQueryWorkspace& ws = workspaces.local();
+    query.beginRanking(origin, cellCentre(cell), 0.0, direction, ws);
+    std::uint32_t* out = entries_.data() + static_cast<std::size_t>(cell) * per_cell_;
+    for (std::size_t j = 0; j < per_cell_; ++j) out[j] = query.rank(j * skip_, ws).edge;
+  });
+}
+
 std::shared_ptr<const RankTable> sharedRankTable(const BundleQuery& query, EdgeDirection direction, std::size_t skip,
                                                  std::size_t max_ranks) {
   const EdgeBundle& bundle = query.bundle();
@@ -127,7 +120,7 @@ std::shared_ptr<const RankTable> sharedRankTable(const BundleQuery& query, EdgeD
   header.key = bundleChecksum(content, sizeof(content));
   header.edges = bundle.size();
   header.skip = std::max<std::size_t>(skip, 1);
-  header.per_cell = std::min(max_ranks, bundle.size() == 0 ? 0 : (bundle.size() - 1) / header.skip + 1);
+  header.per_cell = RankTable::ranksPerCell(bundle.size(), skip, max_ranks);
   header.cells = static_cast<std::uint64_t>(RankTable::cellCount());
 
   static std::mutex mutex;
@@ -143,6 +136,10 @@ std::shared_ptr<const RankTable> sharedRankTable(const BundleQuery& query, EdgeD
     writeTable(path, header, *table);
   }
   return table;
+}
+
+std::size_t RankTable::ranksPerCell(std::size_t edges, std::size_t skip, std::size_t max_ranks) {
+  return edges == 0 ? 0 : std::min(max_ranks, (edges - 1) / std::max<std::size_t>(skip, 1) + 1);
 }
 
 std::span<const std::uint32_t> RankTable::lookup(const State& local_target) const {

@@ -40,6 +40,8 @@ class RankTable {
   // wrapped), best first.
   std::span<const std::uint32_t> lookup(const State& local_target) const;
 
+  // Ranks 0, skip, 2 skip, ... below `edges`, at most `max_ranks`: the entries of one cell.
+  static std::size_t ranksPerCell(std::size_t edges, std::size_t skip, std::size_t max_ranks);
   std::size_t skip() const { return skip_; }
   std::size_t ranksPerCell() const { return per_cell_; }
   std::size_t memoryBytes() const { return entries_.capacity() * sizeof(std::uint32_t); }

@@ -61,7 +61,7 @@ class RankedEdges {
   std::vector<std::uint32_t> sorted_edges_;
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint64_t> scratch_;
-  // Counts per bucket while only counted, then the first position of each (n + 1 entries).
+  // The first position of each bucket (4097 entries), and distributeIntoBuckets' scratch.
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> bucket_next_;
   bool bucketed_ = false;

@@ -10,11 +10,7 @@ class BiasedSkipN final : public EdgeSelection {
  public:
   explicit BiasedSkipN(const SelectionOptions& o) : o_(o) {}
   std::optional<Expansion> select(EdgeCandidates& candidates, Rng&) const override {
-    const int skip = rankSkip(candidates.size(), o_);
-    for (int rank = 0; rank < candidates.size(); rank += skip) {
-      if (auto e = candidates.tryEdge(candidates.ranked(rank).edge)) return e;
-    }
-    return std::nullopt;
+    return firstValidOfRanks(candidates, 0, rankSkip(candidates.size(), o_));
   }
 
  private:

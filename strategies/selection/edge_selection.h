@@ -50,13 +50,15 @@ inline int skipMultiple(int near_count, int skip_n) { return near_count / skip_n
 // M and the skip between ranks of beta_biased: the paper's M = |near| / N, or a fixed M with
 // skip |near| / M (at least 1).
 inline int ranksM(int near_count, const SelectionOptions& o) { return o.ranks_m > 0 ? o.ranks_m : skipMultiple(near_count, o.skip_n); }
-inline int rankSkip(int near_count, const SelectionOptions& o) {
-  return o.ranks_m > 0 ? (near_count / o.ranks_m > 0 ? near_count / o.ranks_m : 1) : o.skip_n;
-}
+inline int rankSkip(int near_count, const SelectionOptions& o) { return o.ranks_m > 0 ? skipMultiple(near_count, o.ranks_m) : o.skip_n; }
 
 // Tries the near edges at the given positions (EdgeCandidates::at) and keeps the valid
 // expansion that ends closest to the target.
 std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vector<int>& positions);
+
+// Tries the ranks first, first + skip, ... below candidates.size() in order, and returns the
+// first valid expansion (the beta_biased loop of Alg. 2).
+std::optional<Expansion> firstValidOfRanks(EdgeCandidates& candidates, int first, int skip);
 
 // `count` distinct positions of [0, n) in random order (partial Fisher-Yates).
 void sampleDistinct(int n, int count, Rng& rng, std::vector<int>& out);

@@ -37,6 +37,13 @@ std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vect
   return best;
 }
 
+std::optional<Expansion> firstValidOfRanks(EdgeCandidates& candidates, int first, int skip) {
+  for (int rank = first; rank < candidates.size(); rank += skip) {
+    if (auto e = candidates.tryEdge(candidates.ranked(rank).edge)) return e;
+  }
+  return std::nullopt;
+}
+
 void sampleDistinct(int n, int count, Rng& rng, std::vector<int>& out) {
   count = std::max(0, std::min(count, n));
   out.resize(static_cast<std::size_t>(count));

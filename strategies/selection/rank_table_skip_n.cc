@@ -17,10 +17,7 @@ class RankTableSkipN final : public EdgeSelection {
       if (auto e = candidates.tryEdge(edge)) return e;
       rank += skip;
     }
-    for (; rank < candidates.size(); rank += skip) {
-      if (auto e = candidates.tryEdge(candidates.ranked(rank).edge)) return e;
-    }
-    return std::nullopt;
+    return firstValidOfRanks(candidates, rank, skip);
   }
 
  private:

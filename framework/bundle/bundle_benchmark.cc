@@ -115,10 +115,11 @@ const EdgeBundle& diffDriveBundle(std::size_t edges) {
   return it->second;
 }
 
-// One exact beta_biased query as bboe asks it: rank 0 alone (the common case), or rank 0
-// and every skip rank for M = 20 (a wall in front of the target), over random node-target
+// One exact beta_biased query as bboe asks it: rank 0 alone (the common case), rank 0 then
+// rank N, or rank 0 and every skip rank for M = 20 (a wall in front of the target), over random node-target
 // pairs a few metres apart.
-template <bool kAllRanks>
+enum class AskedRanks { kRankZero, kFirstSkip, kAllSkips };
+template <AskedRanks kAsked>
 void BM_BiasedQuery(benchmark::State& state) {
   const auto system = testing::builtinSystem("diff_drive");
   const EdgeBundle& bundle = diffDriveBundle(static_cast<std::size_t>(state.range(0)));
@@ -138,15 +139,18 @@ void BM_BiasedQuery(benchmark::State& state) {
     const auto& [x, target] = pairs[i++ % pairs.size()];
     query.beginRanking(x, target, 0.0, EdgeDirection::kForward, ws);
     benchmark::DoNotOptimize(query.rank(0, ws));
-    if (kAllRanks) {
-      const std::size_t skip = bundle.size() / kM;
+    const std::size_t skip = bundle.size() / kM;
+    if (kAsked == AskedRanks::kFirstSkip) benchmark::DoNotOptimize(query.rank(skip, ws));
+    if (kAsked == AskedRanks::kAllSkips) {
       for (std::size_t k = skip; k < bundle.size(); k += skip) benchmark::DoNotOptimize(query.rank(k, ws));
     }
   }
   state.counters["bytes_per_edge"] = static_cast<double>(bundle.memoryBytes()) / static_cast<double>(bundle.size());
 }
-BENCHMARK(BM_BiasedQuery<false>)->Name("BM_BiasedQueryRankZero")->Arg(10000)->Arg(100000)->Arg(1000000);
-BENCHMARK(BM_BiasedQuery<true>)->Name("BM_BiasedQueryAllRanksM20")->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BiasedQuery<AskedRanks::kRankZero>)->Name("BM_BiasedQueryRankZero")->Arg(10000)->Arg(100000)->Arg(1000000);
+// Rank 0 failed and rank N succeeded: the common failure path of an expansion.
+BENCHMARK(BM_BiasedQuery<AskedRanks::kFirstSkip>)->Name("BM_BiasedQueryFirstSkipM20")->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BiasedQuery<AskedRanks::kAllSkips>)->Name("BM_BiasedQueryAllRanksM20")->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 
 // Building the two rank-0 indexes (forward and backward) of a bundle.
 void BM_PoseRankIndexBuild(benchmark::State& state) {

@@ -1,4 +1,5 @@
-// Reading scenario files: dynobench's problem keys, polygon obstacles and goal_tolerance.
+// Reading scenario files: dynobench's problem keys, polygon and circle obstacles, the official
+// BBoE worlds' buffers, and goal_tolerance.
 
 #include "framework/scenario/scenario.h"
 
@@ -12,8 +13,10 @@
 
 #include "framework/core/angles.h"
 #include "framework/core/input_error.h"
+#include "framework/geometry/circle_polygon.h"
 #include "framework/scenario/box_obstacle.h"
 #include "framework/scenario/yaml_field.h"
+#include "framework/world/obstacle_inflation.h"
 #include "framework/world/state_validity_checker.h"
 #include "systems/system_registry.h"
 
@@ -26,11 +29,32 @@ bool GoalRegion::contains(const State& x) const {
 
 namespace {
 
+// An optional non-negative margin (the official BBoE worlds' buffers); 0 when absent.
+double readBuffer(const YamlField& environment, const std::string& key) {
+  const std::optional<YamlField> field = environment.optional(key);
+  if (!field) return 0.0;
+  const double value = field->number();
+  if (!(value >= 0.0)) field->fail("must not be negative");
+  return value;
+}
+
+// The boundary buffer keeps the robot that far inside the walls: the bounds shrink by it.
 Aabb readBounds(const YamlField& environment) {
   const std::vector<double> min = environment["min"].numbers(2);
   const std::vector<double> max = environment["max"].numbers(2);
   if (!(min[0] < max[0] && min[1] < max[1])) environment["max"].fail("must exceed min on both axes");
-  return {min[0], min[1], max[0], max[1]};
+  const double buffer = readBuffer(environment, "boundary_buffer");
+  if (!(min[0] + buffer < max[0] - buffer && min[1] + buffer < max[1] - buffer)) {
+    environment["boundary_buffer"].fail(fmt::format("{} leaves no free space inside the bounds", buffer));
+  }
+  return {min[0] + buffer, min[1] + buffer, max[0] - buffer, max[1] - buffer};
+}
+
+Polygon readCircle(const YamlField& obstacle) {
+  const std::vector<double> center = obstacle["center"].numbers(2);
+  const double radius = obstacle["radius"].number();
+  if (!(radius > 0.0)) obstacle["radius"].fail(fmt::format("{} must be positive", radius));
+  return circumscribedPolygon(center[0], center[1], radius, kObstacleCircleSides);
 }
 
 Polygon readBox(const YamlField& obstacle) {
@@ -62,10 +86,15 @@ std::vector<Polygon> readObstacles(const YamlField& environment) {
       obstacles.push_back(readBox(obstacle));
     } else if (kind == "polygon") {
       obstacles.push_back(readPolygon(obstacle));
+    } else if (kind == "circle") {
+      obstacles.push_back(readCircle(obstacle));
     } else {
-      type.fail(fmt::format("unknown obstacle type \"{}\" (expected box or polygon)", kind));
+      type.fail(fmt::format("unknown obstacle type \"{}\" (expected box, polygon or circle)", kind));
     }
   }
+  // Every obstacle grows by the buffer, so the planners and the validator see one geometry.
+  const double buffer = readBuffer(environment, "obstacle_buffer");
+  for (Polygon& obstacle : obstacles) obstacle = inflateObstacle(obstacle, buffer);
   return obstacles;
 }
 

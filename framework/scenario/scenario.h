@@ -1,5 +1,6 @@
 #pragma once
-// Scenario files: dynobench problem YAML plus two extensions (polygon obstacles, goal_tolerance).
+// Scenario files: dynobench problem YAML plus extensions: polygon and circle obstacles, the
+// official BBoE worlds' obstacle_buffer and boundary_buffer, and goal_tolerance.
 
 #include <memory>
 #include <string>

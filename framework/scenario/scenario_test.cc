@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -187,6 +188,26 @@ TEST(ScenarioParse, TheValidBaseParses) {
   EXPECT_EQ(s.world.obstacles().size(), 1u);
 }
 
+// The official BBoE worlds: circles, and buffers that grow obstacles and shrink the bounds.
+TEST(ScenarioParse, CirclesAndBuffersBecomeConservativePolygonsAndBounds) {
+  const std::string text = replaced("    - {type: box, center: [5, 5], size: [1, 1]}",
+                                    "    - {type: circle, center: [5, 5], radius: 1}\n    - {type: box, center: [2, 8], size: [1, 1]}");
+  const Scenario plain = parseScenario(text, "circle.yaml", builtinSystems());
+  ASSERT_EQ(plain.world.obstacles().size(), 2u);
+  for (const Point2& p : plain.world.obstacles()[0].vertices) EXPECT_GE(std::hypot(p.x - 5.0, p.y - 5.0), 1.0);
+  const std::string circle_only = replaced("    - {type: box, center: [5, 5], size: [1, 1]}", "    - {type: circle, center: [5, 5], radius: 1}");
+  const std::string with_buffers = circle_only.substr(0, circle_only.find("  obstacles:")) +
+                                   "  obstacle_buffer: 0.5\n  boundary_buffer: 0.1\n" +
+                                   circle_only.substr(circle_only.find("  obstacles:"));
+  const Scenario buffered = parseScenario(with_buffers, "buffered.yaml", builtinSystems());
+  EXPECT_EQ(buffered.world.bounds().min_x, 0.1);
+  EXPECT_EQ(buffered.world.bounds().max_y, 9.9);
+  double nearest = INFINITY;
+  for (const Point2& p : buffered.world.obstacles()[0].vertices) nearest = std::min(nearest, std::hypot(p.x - 5.0, p.y - 5.0));
+  EXPECT_GE(nearest, 1.5);
+  EXPECT_LT(nearest, 1.52);
+}
+
 TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
   const std::vector<BadInput> cases = {
       {"unknown system", replaced("diff_drive", "hovercraft"), "robots[0].type"},
@@ -222,6 +243,16 @@ TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
       {"non-positive tolerance", kValid + "goal_tolerance: {position: 0}\n", "goal_tolerance.position"},
       {"negative yaw tolerance", kValid + "goal_tolerance: {yaw: -0.1}\n", "goal_tolerance.yaw"},
       {"document not a map", "- 1\n- 2\n", ""},
+      {"negative circle radius", replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: circle, center: [5, 5], radius: -1}"),
+       "environment.obstacles[0].radius"},
+      {"circle without a centre", replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: circle, radius: 1}"),
+       "environment.obstacles[0].center"},
+      {"negative obstacle buffer", replaced("  obstacles:", "  obstacle_buffer: -0.5\n  obstacles:"), "environment.obstacle_buffer"},
+      {"NaN boundary buffer", replaced("  obstacles:", "  boundary_buffer: .nan\n  obstacles:"), "environment.boundary_buffer"},
+      {"boundary buffer wider than the world", replaced("  obstacles:", "  boundary_buffer: 5\n  obstacles:"),
+       "environment.boundary_buffer"},
+      {"start inside an obstacle's buffer", replaced("  obstacles:", "  obstacle_buffer: 5\n  obstacles:"), "robots[0].start"},
+      {"start inside the boundary buffer", replaced("  obstacles:", "  boundary_buffer: 1\n  obstacles:"), "robots[0].start"},
   };
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.description);

@@ -1,9 +1,11 @@
 // `bboe bundle generate|info|show`: make, inspect and draw bundles of edges.
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "framework/bundle/bundle_file.h"
@@ -20,16 +22,53 @@ struct GenerateArguments {
   std::string system;
   std::string model;
   std::size_t edges = 10000;
+  bool edges_given = false;
   std::uint64_t seed = 1;
+  std::vector<std::string> control_grid;  // "name=v1,v2,...", one per control, in order
   std::string out;
 };
+
+// "v=-1,0.5,1" for control `index` of the system: its values, refused unless the name is that control's.
+std::vector<double> parseGridValues(const std::string& spec, std::size_t index, const System& system) {
+  const std::vector<std::string>& names = system.description().control_names;
+  const std::size_t equals = spec.find('=');
+  const std::string name = spec.substr(0, equals);
+  if (equals == std::string::npos || index >= names.size() || name != names[index]) {
+    throw InputError("--control-grid", spec,
+                     fmt::format("expected {}=VALUE,VALUE,... (one list per control, in the order {})",
+                                 index < names.size() ? names[index] : "?", fmt::join(names, ", ")));
+  }
+  std::vector<double> values;
+  std::string rest = spec.substr(equals + 1);
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string item = rest.substr(0, comma);
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty()) throw InputError("--control-grid", name, fmt::format("\"{}\" is not a number", item));
+    values.push_back(value);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+  }
+  return values;
+}
 
 int runGenerate(const GenerateArguments& args, const CliContext& ctx) {
   const std::shared_ptr<const System> system = args.model.empty()
                                                    ? ctx.systems->makeDefault(args.system)
                                                    : ctx.systems->makeFromModelFile(args.system, args.model);
+  BundleGenerationOptions options{args.edges, args.seed, {}};
+  for (std::size_t c = 0; c < args.control_grid.size(); ++c) {
+    options.control_grid.push_back(parseGridValues(args.control_grid[c], c, *system));
+  }
+  // A grid alone makes the library itself: one edge per combination.
+  if (!options.control_grid.empty() && !args.edges_given) options.edges = controlGridSize(*system, options.control_grid);
   const auto started = std::chrono::steady_clock::now();
-  const EdgeBundle bundle = generateBundle(*system, {args.edges, args.seed});
+  const EdgeBundle bundle = generateBundle(*system, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   saveBundle(bundle, args.out);
   fmt::print("{}: {} edges of {} (seed {}) in {:.3f} s, {:.0f} bytes/edge in memory\n", args.out, bundle.size(),
@@ -114,10 +153,18 @@ void addBundleCommands(CLI::App& app, CliContext& ctx) {
   CLI::App* gen = bundle->add_subcommand("generate", "Generate a bundle (parallel; identical for a seed at any --threads)");
   gen->add_option("--system", generate->system, "System name (see `bboe list`)")->required();
   gen->add_option("--model", generate->model, "Model YAML overriding the system's default parameters");
-  gen->add_option("--edges", generate->edges, "Number of edges")->check(CLI::PositiveNumber);
+  CLI::Option* edges = gen->add_option("--edges", generate->edges, "Number of edges (default 10000, or one per grid combination)")
+                           ->check(CLI::PositiveNumber);
   gen->add_option("--seed", generate->seed, "Random seed");
+  gen->add_option("--control-grid", generate->control_grid,
+                  "A maneuver library instead of sampled controls: NAME=V1,V2,... per control, in order "
+                  "(repeat the option); edge i applies combination i mod their count")
+      ->take_all();
   gen->add_option("-o,--out", generate->out, "Bundle file to write")->required();
-  gen->callback(guarded(ctx, [generate, &ctx] { return runGenerate(*generate, ctx); }));
+  gen->callback(guarded(ctx, [generate, edges, &ctx] {
+    generate->edges_given = edges->count() > 0;
+    return runGenerate(*generate, ctx);
+  }));
 
   auto info_path = std::make_shared<std::string>();
   CLI::App* info = bundle->add_subcommand("info", "Counts, durations, memory and checksum verdict of a bundle file");

@@ -21,3 +21,8 @@ target_compile_definitions(bboe_experiments PRIVATE BBOE_REPORT_SCRIPT="${CMAKE_
 bboe_add_gtest(bboe_experiments_test
   SOURCES manifest_test.cc trial_plan_test.cc
   LIBS bboe_experiments)
+
+# The official BBoE benchmark's worlds: our generator against the transcribed golden world and
+# the committed tier files (numpy from Debian's python3-numpy, hence the system interpreter).
+add_test(NAME OfficialTiers.GeneratorMatchesTheGoldenWorldAndTheCommittedFiles
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/generate_tiers_test.py)

@@ -3,10 +3,11 @@
 set(BBOE_SYSTEM_MODELS
   ${CMAKE_CURRENT_SOURCE_DIR}/models/diff_drive.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/models/unicycle.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/models/car_with_trailer.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/car_with_trailer.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/official_unicycle.yaml)
 bboe_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc
   FILES ${BBOE_SYSTEM_MODELS}
-  SYMBOLS kDiffDriveModelYaml kUnicycleModelYaml kCarWithTrailerModelYaml)
+  SYMBOLS kDiffDriveModelYaml kUnicycleModelYaml kCarWithTrailerModelYaml kOfficialUnicycleModelYaml)
 
 add_library(bboe_systems STATIC
   system.cc

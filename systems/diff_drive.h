@@ -1,14 +1,14 @@
 #pragma once
 // The first-order unicycle (dynobench unicycle1_v0): state (x, y, yaw), control (v, w).
 
-#include "systems/single_box_system.h"
+#include "systems/single_body_system.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
 
-class DiffDrive final : public SingleBoxSystem {
+class DiffDrive final : public SingleBodySystem {
  public:
-  using SingleBoxSystem::SingleBoxSystem;
+  using SingleBodySystem::SingleBodySystem;
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
   // Every state component is part of the pose.
@@ -17,5 +17,7 @@ class DiffDrive final : public SingleBoxSystem {
 };
 
 SystemEntry diffDriveEntry();
+// The same dynamics with the official BBoE unicycle's model (systems/models/official_unicycle.yaml).
+SystemEntry officialUnicycleEntry();
 
 }  // namespace bboe

@@ -1,6 +1,7 @@
 #include "systems/diff_drive.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,59 @@ TEST_F(DiffDriveTest, FootprintIsTheBoxCentredOnThePose) {
   EXPECT_NEAR(box.min_y, 2.0 - 0.125 - 0.1, 1e-12);
   EXPECT_NEAR(box.max_y, 2.0 + 0.125 + 0.1, 1e-12);
   EXPECT_NEAR(system_->boundingRadius(), std::hypot(0.25, 0.125), 1e-12);
+}
+
+}  // namespace
+}  // namespace bboe
+
+namespace bboe {
+namespace {
+
+using testing::arcErrorBound;
+using testing::expectStatesNear;
+using testing::integrate;
+using testing::makeControl;
+using testing::makeState;
+
+class OfficialUnicycleTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("official_unicycle");
+};
+
+TEST_F(OfficialUnicycleTest, ModelIsTheOfficialBboeUnicycle) {
+  EXPECT_EQ(system_->name(), "official_unicycle");
+  EXPECT_EQ(system_->controlBounds().lower, makeControl({-5.0, -std::numbers::pi / 2}));
+  EXPECT_EQ(system_->controlBounds().upper, makeControl({5.0, std::numbers::pi / 2}));
+  EXPECT_EQ(system_->distanceWeights(), makeState({1.0, 1.0, 0.0}));  // (x, y) only
+  EXPECT_EQ(system_->minEdgeSteps(), 10);
+  EXPECT_EQ(system_->maxEdgeSteps(), 10);
+  EXPECT_NE(system_->parameterHash(), builtinSystems().makeDefault("diff_drive")->parameterHash());
+}
+
+TEST_F(OfficialUnicycleTest, FullTurnRateAtTopSpeedDrivesAnArcOfRadiusVOverW) {
+  const double v = 5.0;
+  const double w = std::numbers::pi / 2;
+  const int steps = 10;
+  const double t = steps * system_->dt();
+  const State end = integrate(*system_, makeState({0.0, 0.0, 0.0}), makeControl({v, w}), steps);
+  const double r = v / w;
+  expectStatesNear(*system_, end, makeState({r * std::sin(w * t), r * (1.0 - std::cos(w * t)), w * t}),
+                   arcErrorBound(t, system_->dt(), v, w));
+}
+
+TEST_F(OfficialUnicycleTest, FootprintIsADiscPolygonThatHoldsTheDiscWhateverTheYaw) {
+  Footprint footprint;
+  for (const double yaw : {0.0, 0.4, -2.0}) {
+    system_->footprint(makeState({3.0, 4.0, yaw}), footprint);
+    ASSERT_EQ(footprint.bodies.size(), 1u);
+    ASSERT_EQ(footprint.bodies[0].vertices.size(), 16u);
+    for (const Point2& p : footprint.bodies[0].vertices) {
+      // Corners beyond the disc by at most 1/cos(pi/16) - 1 = 2 %; the edges' midpoints touch it.
+      EXPECT_GE(std::hypot(p.x - 3.0, p.y - 4.0), 0.2 / std::cos(std::numbers::pi / 16));
+      EXPECT_LE(std::hypot(p.x - 3.0, p.y - 4.0), 0.2 / std::cos(std::numbers::pi / 16) + 1e-8);
+    }
+  }
+  EXPECT_GE(system_->boundingRadius(), 0.2 / std::cos(std::numbers::pi / 16));
 }
 
 }  // namespace

@@ -64,9 +64,14 @@ std::pair<double, double> ModelReader::interval(const std::string& lower_key, co
   return {lower, upper};
 }
 
-void ModelReader::expectText(const std::string& key, const std::string& expected) const {
+std::string ModelReader::text(const std::string& key) const {
   const YAML::Node node = required(key);
-  if (!node.IsScalar() || node.Scalar() != expected) fail(key, fmt::format("expected \"{}\"", expected));
+  if (!node.IsScalar()) fail(key, "expected a string");
+  return node.Scalar();
+}
+
+void ModelReader::expectText(const std::string& key, const std::string& expected) const {
+  if (text(key) != expected) fail(key, fmt::format("expected \"{}\"", expected));
 }
 
 void readSharedModelValues(const ModelReader& model, SystemDescription& description) {

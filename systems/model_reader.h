@@ -28,6 +28,8 @@ class ModelReader {
                               NumberRange range = NumberRange::kAny) const;
   // Two required numbers forming [lower, upper]; lower > upper is refused.
   std::pair<double, double> interval(const std::string& lower_key, const std::string& upper_key) const;
+  // A required string.
+  std::string text(const std::string& key) const;
   // A required string that must equal `expected` (e.g. dynamics or shape names).
   void expectText(const std::string& key, const std::string& expected) const;
 

@@ -76,6 +76,7 @@ std::shared_ptr<const System> SystemRegistry::makeFromModelFile(const std::strin
 
 void registerBuiltinSystems(SystemRegistry& registry) {
   registry.add(diffDriveEntry());
+  registry.add(officialUnicycleEntry());
   registry.add(unicycleEntry());
   registry.add(carWithTrailerEntry());
 }

@@ -34,7 +34,6 @@ namespace {
 std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "unicycle2");
-  model.expectText("shape", "box");
   SystemDescription d = planarDescription("unicycle", {"x", "y", "yaw", "v", "w"}, {"a", "alpha"}, {2});
   std::tie(d.state_bounds.lower[3], d.state_bounds.upper[3]) = model.interval("min_vel", "max_vel");
   std::tie(d.state_bounds.lower[4], d.state_bounds.upper[4]) = model.interval("min_angular_vel", "max_angular_vel");
@@ -45,7 +44,7 @@ std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& 
   d.max_acceleration = max_acc;
   d.max_angular_acceleration = max_angular_acc;
   readSharedModelValues(model, d);
-  return std::make_unique<Unicycle>(std::move(d), BoxBody::read(model, "size"));
+  return std::make_unique<Unicycle>(std::move(d), PlanarBody::read(model));
 }
 
 }  // namespace

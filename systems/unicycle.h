@@ -1,14 +1,14 @@
 #pragma once
 // The second-order unicycle (dynobench unicycle2_v0): state (x, y, yaw, v, w), control (a, alpha).
 
-#include "systems/single_box_system.h"
+#include "systems/single_body_system.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
 
-class Unicycle final : public SingleBoxSystem {
+class Unicycle final : public SingleBodySystem {
  public:
-  using SingleBoxSystem::SingleBoxSystem;
+  using SingleBodySystem::SingleBodySystem;
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
   // The velocities (v, w) do not change under a pose transform.

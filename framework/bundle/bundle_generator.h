@@ -3,10 +3,15 @@
 // its other state components sampled within bounds, applies a control sampled within bounds
 // for a sampled whole number of steps, integrated with System::step. Edges whose own motion
 // leaves the state bounds are resampled. Runs in parallel with TBB; the result depends only
-// on (system, edge count, seed), never on the thread count.
+// on (system, options), never on the thread count.
+//
+// A control grid (a maneuver library, as GBRRT's 190-edge one) replaces the sampled control:
+// edge i applies the (i mod G)-th of the G grid combinations, the first control varying
+// slowest, so every combination appears and a bundle of G edges is the library itself.
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "framework/bundle/bundle_columns.h"
 #include "framework/bundle/edge_bundle.h"
@@ -17,7 +22,13 @@ namespace bboe {
 struct BundleGenerationOptions {
   std::size_t edges = 10000;
   std::uint64_t seed = 1;
+  // Empty: controls sampled within bounds. Otherwise one list of values per control component.
+  std::vector<std::vector<double>> control_grid;
 };
+
+// The number of grid combinations (1 for an empty grid). Refuses a grid whose shape does not
+// fit the system or whose values leave the control bounds (InputError on "--control-grid").
+std::size_t controlGridSize(const System& system, const std::vector<std::vector<double>>& grid);
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options);
 EdgeBundle generateBundle(const System& system, const BundleGenerationOptions& options);

@@ -6,6 +6,7 @@
 #include "framework/bundle/bundle_file.h"
 #include "framework/bundle/bundle_test_support.h"
 #include "framework/core/angles.h"
+#include "framework/core/input_error.h"
 
 namespace bboe {
 namespace {
@@ -74,6 +75,39 @@ TEST(BundleGeneratorCarWithTrailer, SamplesTheHitchAngleWithTheCarAtYawZero) {
   // Both signs of the jackknife range (pi/4 in the default model) are covered.
   EXPECT_LT(smallest, -0.7);
   EXPECT_GT(largest, 0.7);
+}
+
+}  // namespace
+}  // namespace bboe
+
+namespace bboe {
+namespace {
+
+// A maneuver library: every grid combination once, in order (the first control slowest), then
+// again from the start when more edges are asked for; each edge still integrates its control.
+TEST(BundleGeneratorControlGrid, EdgesCycleThroughTheCombinationsInOrder) {
+  const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
+  const std::vector<std::vector<double>> grid = {{-2.0, 3.0}, {-0.5, 0.0, 1.0}};
+  EXPECT_EQ(controlGridSize(*system, grid), 6u);
+  const EdgeBundle bundle = generateBundle(*system, {8, 3, grid});
+  ASSERT_EQ(bundle.size(), 8u);
+  const double expected[8][2] = {{-2, -0.5}, {-2, 0}, {-2, 1}, {3, -0.5}, {3, 0}, {3, 1}, {-2, -0.5}, {-2, 0}};
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(bundle.control(i)[0], expected[i][0]) << "edge " << i;
+    EXPECT_EQ(bundle.control(i)[1], expected[i][1]) << "edge " << i;
+    State x = bundle.startState(i);
+    for (int k = 0; k < bundle.steps(i); ++k) x = system->step(x, bundle.control(i));
+    EXPECT_EQ(x, bundle.endState(i));
+  }
+}
+
+TEST(BundleGeneratorControlGrid, GridsThatDoNotFitTheSystemAreRefused) {
+  const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
+  EXPECT_THROW(controlGridSize(*system, {{1.0}}), InputError);                 // one list for two controls
+  EXPECT_THROW(controlGridSize(*system, {{1.0}, {}}), InputError);             // an empty list
+  EXPECT_THROW(controlGridSize(*system, {{6.0}, {0.0}}), InputError);          // |v| <= 5
+  EXPECT_THROW(controlGridSize(*system, {{1.0}, {std::nan("")}}), InputError);  // NaN
+  EXPECT_THROW(generateBundle(*system, {4, 1, {{9.0}, {0.0}}}), InputError);
 }
 
 }  // namespace

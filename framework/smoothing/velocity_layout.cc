@@ -23,7 +23,7 @@ VelocityLayout velocityLayout(const System& system) {
   const ControlBounds& u = system.controlBounds();
   const StateBounds& x = system.stateBounds();
   VelocityLayout layout;
-  if (system.name() == "diff_drive") {
+  if (system.name() == "diff_drive" || system.name() == "official_unicycle") {
     layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration),
                        channel("w", 1, u.lower[1], u.upper[1], d.max_angular_acceleration)};
   } else if (system.name() == "car_with_trailer") {
@@ -34,7 +34,7 @@ VelocityLayout velocityLayout(const System& system) {
     layout.channels = {channel("v", 3, x.lower[3], x.upper[3], d.max_acceleration),
                        channel("w", 4, x.lower[4], x.upper[4], d.max_angular_acceleration)};
   } else {
-    throw InputError(system.name(), "system", "the smoother knows diff_drive, unicycle and car_with_trailer only");
+    throw InputError(system.name(), "system", "the smoother knows diff_drive, official_unicycle, unicycle and car_with_trailer only");
   }
   return layout;
 }

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
+
+#include "systems/system_registry.h"
 
 namespace bboe {
 namespace {
@@ -106,6 +111,52 @@ TEST(StateValidityCheckerTest, InflationTurnsANearMissIntoACollision) {
   ValidityWorkspace ws;
   EXPECT_TRUE(StateValidityChecker(system, world, 0.0).isValid(kOrigin, ws));
   EXPECT_FALSE(StateValidityChecker(system, world, 1e-6).isValid(kOrigin, ws));
+}
+
+}  // namespace
+}  // namespace bboe
+
+namespace bboe {
+namespace {
+
+// The official unicycle's disc against a box obstacle: in contact whenever its centre is
+// closer than the radius to the box, whatever the direction (the official test is
+// distance < radius); the polygon may refuse up to 2 % further out, never less.
+TEST(CircleFootprintContact, TheDiscCollidesWithinItsRadiusInEveryDirection) {
+  const std::shared_ptr<const System> system = builtinSystems().makeDefault("official_unicycle");
+  const World world({0, 0, 10, 10}, {Polygon{{{4, 4}, {6, 4}, {6, 6}, {4, 6}}}});
+  const StateValidityChecker checker(*system, world);
+  ValidityWorkspace ws;
+  const double r = 0.2;
+  for (int i = 0; i < 72; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 72;
+    // The box's nearest point to a centre at angle a from the box centre, pushed out along
+    // the box's outward direction there.
+    const double dx = std::cos(a), dy = std::sin(a);
+    const double s = std::min(1.0 / std::max(std::abs(dx), 1e-12), 1.0 / std::max(std::abs(dy), 1e-12));
+    const Point2 edge{5.0 + s * dx, 5.0 + s * dy};
+    const bool corner = std::abs(std::abs(edge.x - 5.0) - 1.0) < 1e-9 && std::abs(std::abs(edge.y - 5.0) - 1.0) < 1e-9;
+    const double nx = corner ? dx : (std::abs(edge.x - 5.0) > std::abs(edge.y - 5.0) ? (dx > 0 ? 1.0 : -1.0) : 0.0);
+    const double ny = corner ? dy : (nx == 0.0 ? (dy > 0 ? 1.0 : -1.0) : 0.0);
+    State touching(3), clear(3);
+    const double yaw = a - std::numbers::pi;  // any yaw in [-pi, pi): the disc does not turn
+    touching << edge.x + nx * (r - 1e-6), edge.y + ny * (r - 1e-6), yaw;
+    clear << edge.x + nx * (r * 1.03), edge.y + ny * (r * 1.03), yaw;
+    EXPECT_FALSE(checker.isValid(touching, ws)) << "angle " << a;
+    EXPECT_TRUE(checker.isValid(clear, ws)) << "angle " << a;
+  }
+}
+
+TEST(CircleFootprintContact, TheDiscStaysItsRadiusInsideTheWalls) {
+  const std::shared_ptr<const System> system = builtinSystems().makeDefault("official_unicycle");
+  const World world({0, 0, 10, 10}, {});
+  const StateValidityChecker checker(*system, world);
+  ValidityWorkspace ws;
+  State x(3);
+  x << 0.2 - 1e-6, 5.0, 0.0;
+  EXPECT_FALSE(checker.isValid(x, ws));
+  x << 0.21, 5.0, 1.0;
+  EXPECT_TRUE(checker.isValid(x, ws));
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ int runGenerate(const GenerateArguments& args, const CliContext& ctx) {
     options.control_grid.push_back(parseGridValues(args.control_grid[c], c, *system));
   }
   // A grid alone makes the library itself: one edge per combination.
-  if (!options.control_grid.empty() && !args.edges_given) options.edges = controlGridSize(*system, options.control_grid);
+  if (!options.control_grid.empty() && !args.edges_given) options.edges = actionCount(options.control_grid);
   const auto started = std::chrono::steady_clock::now();
   const EdgeBundle bundle = generateBundle(*system, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -21,7 +21,11 @@ class MonteCarloExtender final : public Extender {
     for (int k = 0; k < options_.propagations; ++k) {
       // Drawing a control costs a few random numbers: untimed, like the tree bookkeeping.
       Control u(system_.controlDim());
-      for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
+      if (system_.actionGrid().empty()) {
+        for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
+      } else {
+        u = actionOf(system_.actionGrid(), rng.uniformIndex(actionCount(system_.actionGrid())));
+      }
       const int steps = system_.minEdgeSteps() + static_cast<int>(rng.uniformIndex(system_.maxEdgeSteps() - system_.minEdgeSteps() + 1));
       std::optional<Expansion> motion = integrateChecked(checker_, ws_, node, u, steps, h, stats);
       if (!motion) continue;

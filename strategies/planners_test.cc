@@ -60,6 +60,33 @@ INSTANTIATE_TEST_SUITE_P(OmplPeers, SolvesEasy,
                          });
 #endif
 
+// The official unicycle on the official easy tier: every planner moves only by the 190 actions
+// of its action set, 1 s each (the Monte-Carlo ones draw them; the bundle ones take the
+// default bundle, which is that set), and every solution validates.
+TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
+  static const Scenario world =
+      loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
+  const ActionGrid& grid = world.system->actionGrid();
+  ASSERT_EQ(actionCount(grid), 190u);
+  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+      PlanningProblem problem;
+      problem.scenario = &world;
+      problem.seed = seed;
+      const PlanResult result = planner->solve(problem, Termination(600.0, kIterationBudget));
+      ASSERT_TRUE(result.solution.solved) << name << " seed " << seed;
+      EXPECT_TRUE(validateSolution(world, result.solution).valid) << name << " seed " << seed;
+      for (const Segment& segment : result.solution.segments) {
+        EXPECT_NEAR(segment.duration, 1.0, 1e-9) << name;
+        bool in_set = false;
+        for (std::size_t a = 0; a < actionCount(grid) && !in_set; ++a) in_set = actionOf(grid, a) == segment.control;
+        EXPECT_TRUE(in_set) << name << " seed " << seed << ": (" << segment.control.transpose() << ") is not an action";
+      }
+    }
+  }
+}
+
 TEST(Planners, SameSeedSameAnswer) {
   for (const std::string name : {"bboe", "gbrrt"}) {
     const PlanResult a = plan(name, 7, Termination(60.0, 400));

@@ -70,6 +70,25 @@ std::string ModelReader::text(const std::string& key) const {
   return node.Scalar();
 }
 
+bool ModelReader::has(const std::string& key) const {
+  const YAML::Node node = model_[key];
+  return node && !node.IsNull();
+}
+
+std::vector<std::vector<double>> ModelReader::numberLists(const std::string& key, std::size_t count) const {
+  const YAML::Node node = required(key);
+  if (!node.IsSequence() || node.size() != count) fail(key, fmt::format("expected {} lists of numbers", count));
+  std::vector<std::vector<double>> lists;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string item_key = fmt::format("{}[{}]", key, i);
+    if (!node[i].IsSequence() || node[i].size() == 0) fail(item_key, "expected a non-empty list of numbers");
+    std::vector<double> values;
+    for (const YAML::Node& item : node[i]) values.push_back(toNumber(item, item_key, NumberRange::kAny));
+    lists.push_back(std::move(values));
+  }
+  return lists;
+}
+
 void ModelReader::expectText(const std::string& key, const std::string& expected) const {
   if (text(key) != expected) fail(key, fmt::format("expected \"{}\"", expected));
 }
@@ -92,6 +111,13 @@ void readSharedModelValues(const ModelReader& model, SystemDescription& descript
   description.distance_weights.resize(dim);
   description.distance_weights[0] = weights[0];  // x and y share the position weight
   for (int i = 1; i < dim; ++i) description.distance_weights[i] = weights[i - 1];
+
+  if (model.has("action_grid")) {
+    description.action_grid = model.numberLists("action_grid", static_cast<std::size_t>(description.control_dim));
+    if (const auto problem = actionGridProblem(description.action_grid, description.control_bounds)) {
+      model.fail("action_grid", *problem);
+    }
+  }
 }
 
 }  // namespace bboe

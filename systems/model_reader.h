@@ -30,6 +30,9 @@ class ModelReader {
   std::pair<double, double> interval(const std::string& lower_key, const std::string& upper_key) const;
   // A required string.
   std::string text(const std::string& key) const;
+  bool has(const std::string& key) const;
+  // A required list of `count` non-empty lists of finite numbers.
+  std::vector<std::vector<double>> numberLists(const std::string& key, std::size_t count) const;
   // A required string that must equal `expected` (e.g. dynamics or shape names).
   void expectText(const std::string& key, const std::string& expected) const;
 
@@ -43,9 +46,10 @@ class ModelReader {
   std::string source_;
 };
 
-// Reads what every system shares: dt, edge_duration_steps and distance_weights. dynobench lists
-// one weight for (x, y) and one for each further component; they are expanded to one per
-// component. description.state_dim must already be set.
+// Reads what every system shares: dt, edge_duration_steps, distance_weights and the optional
+// action_grid. dynobench lists one weight for (x, y) and one for each further component; they
+// are expanded to one per component. description.state_dim and the control bounds must
+// already be set (the action grid must lie within them).
 void readSharedModelValues(const ModelReader& model, SystemDescription& description);
 
 }  // namespace bboe

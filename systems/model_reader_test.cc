@@ -75,19 +75,27 @@ INSTANTIATE_TEST_SUITE_P(
                       BadModel{"car_with_trailer", "max_steering_abs: 1.6", "max_steering_abs"},
                       BadModel{"car_with_trailer", "size_trailer: [0.3, -0.25]", "size_trailer"},
                       BadModel{"car_with_trailer", "shape_trailer: sphere", "shape_trailer"},
-                      BadModel{"car_with_trailer", "distance_weights: [1, 0.5]", "distance_weights"}));
+                      BadModel{"car_with_trailer", "distance_weights: [1, 0.5]", "distance_weights"},
+                      BadModel{"official_unicycle", "radius: 0", "radius"},
+                      BadModel{"diff_drive", "shape: circle", "radius"},
+                      BadModel{"official_unicycle", "action_grid: [[1, 2], [0, 9]]", "action_grid"},
+                      BadModel{"official_unicycle", "action_grid: [[1, 2]]", "action_grid"},
+                      BadModel{"official_unicycle", "action_grid: [[1, 2], []]", "action_grid[1]"},
+                      BadModel{"official_unicycle", "action_grid: [[1, .nan], [0]]", "action_grid[0]"}));
 
-// Every key of the embedded model is required: the factory, given a model without it, names it.
+// Every key of the embedded model is required, but the optional action set: the factory, given
+// a model without it, names it.
 class MissingKeyTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   const SystemEntry& entry = *builtinSystems().find(GetParam());
   // Kept so dynobench's car1_v0.yaml loads as is; it only feeds dynobench's time heuristic.
   const std::set<std::string> unused = {"max_angular_vel"};
+  const std::set<std::string> optional = {"action_grid"};
   const YAML::Node defaults = YAML::Load(std::string(entry.default_model_yaml));
   for (const auto& item : defaults) {
     const std::string key = item.first.as<std::string>();
-    if (entry.name == "car_with_trailer" && unused.count(key)) continue;
+    if ((entry.name == "car_with_trailer" && unused.count(key)) || optional.count(key)) continue;
     YAML::Node model = YAML::Clone(defaults);
     model.remove(key);
     try {
@@ -99,7 +107,8 @@ TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest, ::testing::Values("diff_drive", "unicycle", "car_with_trailer"));
+INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest,
+                         ::testing::Values("diff_drive", "official_unicycle", "unicycle", "car_with_trailer"));
 
 TEST(ModelReaderTest, RefusesANonMapModel) {
   EXPECT_THROW(ModelReader(YAML::Load("[1, 2]"), "list.yaml"), InputError);

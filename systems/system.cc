@@ -84,6 +84,11 @@ std::uint64_t System::parameterHash() const {
   hashBytes(hash, &d_.min_edge_steps, sizeof d_.min_edge_steps);
   hashBytes(hash, &d_.max_edge_steps, sizeof d_.max_edge_steps);
   for (int i = 0; i < d_.state_dim; ++i) hashDouble(hash, d_.distance_weights[i]);
+  for (const std::vector<double>& values : d_.action_grid) {
+    const std::size_t count = values.size();
+    hashBytes(hash, &count, sizeof count);
+    for (const double v : values) hashDouble(hash, v);
+  }
   hashExtraParameters(hash);
   return hash;
 }

@@ -9,6 +9,7 @@
 
 #include "framework/core/types.h"
 #include "framework/geometry/polygon.h"
+#include "systems/action_grid.h"
 
 namespace bboe {
 
@@ -31,6 +32,10 @@ struct SystemDescription {
   // do not), so parameterHash leaves them out.
   double max_acceleration = std::numeric_limits<double>::infinity();
   double max_angular_acceleration = std::numeric_limits<double>::infinity();
+  // The robot's discrete action set, if it has one (model key `action_grid`): the Monte-Carlo
+  // planners then draw controls from it, and the default bundle is the set itself, one edge
+  // per action. Empty: any control within bounds.
+  ActionGrid action_grid;
 };
 
 class System {
@@ -51,6 +56,7 @@ class System {
   const std::vector<int>& angleIndices() const { return d_.angle_indices; }
   const State& distanceWeights() const { return d_.distance_weights; }
   const SystemDescription& description() const { return d_; }
+  const ActionGrid& actionGrid() const { return d_.action_grid; }
 
   // The state's time derivative under a constant control.
   virtual void derivative(const State& x, const Control& u, State& x_dot) const = 0;

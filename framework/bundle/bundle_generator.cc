@@ -46,19 +46,6 @@ void requireFiniteSamplingBounds(const System& system) {
   }
 }
 
-// The grid combination of edge `index`, the first control varying slowest.
-Control gridControl(const std::vector<std::vector<double>>& grid, std::size_t index) {
-  std::size_t combinations = 1;
-  for (const std::vector<double>& values : grid) combinations *= values.size();
-  std::size_t rest = index % combinations;
-  Control u(static_cast<Eigen::Index>(grid.size()));
-  for (std::size_t c = grid.size(); c-- > 0;) {
-    u[static_cast<Eigen::Index>(c)] = grid[c][rest % grid[c].size()];
-    rest /= grid[c].size();
-  }
-  return u;
-}
-
 // Samples edge `index` from its own stream until its motion stays within bounds, appending it.
 void generateEdge(const System& system, const BundleGenerationOptions& options, std::size_t index, GeneratedChunk& out) {
   SplitMix64 rng = SplitMix64::forElement(options.seed, index);
@@ -73,7 +60,7 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
     if (options.control_grid.empty()) {
       for (int c = 0; c < system.controlDim(); ++c) u[c] = rng.uniform(cb.lower[c], cb.upper[c]);
     } else {
-      u = gridControl(options.control_grid, index);
+      u = actionOf(options.control_grid, index);
     }
     const int steps = rng.uniformInt(system.minEdgeSteps(), system.maxEdgeSteps());
     if (!system.stateInBounds(x)) continue;
@@ -98,30 +85,13 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
 
 }  // namespace
 
-std::size_t controlGridSize(const System& system, const std::vector<std::vector<double>>& grid) {
-  if (grid.empty()) return 1;
-  if (grid.size() != static_cast<std::size_t>(system.controlDim())) {
-    throw InputError("--control-grid", "", fmt::format("{} lists for {}'s {} controls", grid.size(), system.name(), system.controlDim()));
-  }
-  std::size_t combinations = 1;
-  for (std::size_t c = 0; c < grid.size(); ++c) {
-    const std::string& name = system.description().control_names[c];
-    if (grid[c].empty()) throw InputError("--control-grid", name, "no values");
-    for (const double v : grid[c]) {
-      const auto i = static_cast<Eigen::Index>(c);
-      if (!(v >= system.controlBounds().lower[i] && v <= system.controlBounds().upper[i])) {
-        throw InputError("--control-grid", name, fmt::format("{} is outside [{}, {}]", v, system.controlBounds().lower[i],
-                                                             system.controlBounds().upper[i]));
-      }
-    }
-    combinations *= grid[c].size();
-  }
-  return combinations;
-}
-
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options) {
   requireFiniteSamplingBounds(system);
-  controlGridSize(system, options.control_grid);
+  if (!options.control_grid.empty()) {
+    if (const auto problem = actionGridProblem(options.control_grid, system.controlBounds())) {
+      throw InputError("--control-grid", "", *problem);
+    }
+  }
   const std::size_t n = options.edges;
   const std::size_t chunk_count = (n + kChunkEdges - 1) / kChunkEdges;
   std::vector<GeneratedChunk> chunks(chunk_count);

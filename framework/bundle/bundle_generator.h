@@ -6,8 +6,9 @@
 // on (system, options), never on the thread count.
 //
 // A control grid (a maneuver library, as GBRRT's 190-edge one) replaces the sampled control:
-// edge i applies the (i mod G)-th of the G grid combinations, the first control varying
-// slowest, so every combination appears and a bundle of G edges is the library itself.
+// edge i applies the (i mod G)-th of the G grid combinations (action_grid.h), so every
+// combination appears and a bundle of G edges is the library itself. A grid that does not fit
+// the system's controls is refused (InputError on "--control-grid").
 
 #include <cstddef>
 #include <cstdint>
@@ -23,12 +24,8 @@ struct BundleGenerationOptions {
   std::size_t edges = 10000;
   std::uint64_t seed = 1;
   // Empty: controls sampled within bounds. Otherwise one list of values per control component.
-  std::vector<std::vector<double>> control_grid;
+  ActionGrid control_grid;
 };
-
-// The number of grid combinations (1 for an empty grid). Refuses a grid whose shape does not
-// fit the system or whose values leave the control bounds (InputError on "--control-grid").
-std::size_t controlGridSize(const System& system, const std::vector<std::vector<double>>& grid);
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options);
 EdgeBundle generateBundle(const System& system, const BundleGenerationOptions& options);

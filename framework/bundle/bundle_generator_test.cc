@@ -88,7 +88,7 @@ namespace {
 TEST(BundleGeneratorControlGrid, EdgesCycleThroughTheCombinationsInOrder) {
   const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
   const std::vector<std::vector<double>> grid = {{-2.0, 3.0}, {-0.5, 0.0, 1.0}};
-  EXPECT_EQ(controlGridSize(*system, grid), 6u);
+  EXPECT_EQ(actionCount(grid), 6u);
   const EdgeBundle bundle = generateBundle(*system, {8, 3, grid});
   ASSERT_EQ(bundle.size(), 8u);
   const double expected[8][2] = {{-2, -0.5}, {-2, 0}, {-2, 1}, {3, -0.5}, {3, 0}, {3, 1}, {-2, -0.5}, {-2, 0}};
@@ -103,11 +103,9 @@ TEST(BundleGeneratorControlGrid, EdgesCycleThroughTheCombinationsInOrder) {
 
 TEST(BundleGeneratorControlGrid, GridsThatDoNotFitTheSystemAreRefused) {
   const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
-  EXPECT_THROW(controlGridSize(*system, {{1.0}}), InputError);                 // one list for two controls
-  EXPECT_THROW(controlGridSize(*system, {{1.0}, {}}), InputError);             // an empty list
-  EXPECT_THROW(controlGridSize(*system, {{6.0}, {0.0}}), InputError);          // |v| <= 5
-  EXPECT_THROW(controlGridSize(*system, {{1.0}, {std::nan("")}}), InputError);  // NaN
-  EXPECT_THROW(generateBundle(*system, {4, 1, {{9.0}, {0.0}}}), InputError);
+  for (const ActionGrid& grid : {ActionGrid{{1.0}}, ActionGrid{{1.0}, {}}, ActionGrid{{6.0}, {0.0}}, ActionGrid{{1.0}, {std::nan("")}}}) {
+    EXPECT_THROW(generateBundle(*system, {4, 1, grid}), InputError);  // one list for two; empty; |v| > 5; NaN
+  }
 }
 
 }  // namespace

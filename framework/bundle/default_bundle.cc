@@ -29,9 +29,16 @@ std::filesystem::path bundleCacheDirectory() {
   throw InputError("", "BBOE_CACHE_DIR", "no cache folder: set BBOE_CACHE_DIR, XDG_CACHE_HOME or HOME");
 }
 
+BundleGenerationOptions defaultBundleOptions(const System& system) {
+  if (system.actionGrid().empty()) return {kDefaultBundleEdges, kDefaultBundleSeed, {}};
+  return {actionCount(system.actionGrid()), kDefaultBundleSeed, system.actionGrid()};
+}
+
+// The parameter hash covers the action grid, so a grid's bundle never stands for another's.
 std::filesystem::path defaultBundlePath(const System& system) {
+  const BundleGenerationOptions options = defaultBundleOptions(system);
   return bundleCacheDirectory() / fmt::format("{}-{:016x}-v{}-n{}-s{}.bboe", system.name(), system.parameterHash(),
-                                              kBundleFormatVersion, kDefaultBundleEdges, kDefaultBundleSeed);
+                                              kBundleFormatVersion, options.edges, options.seed);
 }
 
 const EdgeBundle& defaultBundle(const System& system) {
@@ -52,7 +59,7 @@ const EdgeBundle& defaultBundle(const System& system) {
       // Fall through: a damaged cache entry is replaced by a fresh one.
     }
   }
-  EdgeBundle generated = generateBundle(system, {kDefaultBundleEdges, kDefaultBundleSeed});
+  EdgeBundle generated = generateBundle(system, defaultBundleOptions(system));
   std::filesystem::create_directories(path.parent_path(), error);
   if (error) throw InputError(path.parent_path().string(), "", "cannot create the bundle cache: " + error.message());
   saveBundle(generated, path.string());

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "framework/bundle/bundle_generator.h"
 #include "framework/bundle/edge_bundle.h"
 #include "systems/system.h"
 
@@ -17,6 +18,10 @@ namespace bboe {
 
 inline constexpr std::size_t kDefaultBundleEdges = 10000;
 inline constexpr std::uint64_t kDefaultBundleSeed = 20240917;
+
+// The system's action set, one edge per action, when it has one (the official unicycle's 190
+// maneuvers); otherwise kDefaultBundleEdges sampled edges. Seed kDefaultBundleSeed either way.
+BundleGenerationOptions defaultBundleOptions(const System& system);
 
 std::filesystem::path bundleCacheDirectory();
 std::filesystem::path defaultBundlePath(const System& system);

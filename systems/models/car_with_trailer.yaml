@@ -18,3 +18,5 @@ distance_weights: [1, 0.5, 0.5]  # (x, y) share the first weight
 dt: 0.1
 # BBoE extension: bundle edge durations in whole dt steps, [min, max].
 edge_duration_steps: [5, 30]
+# BBoE extension: a discrete action set (one list per control), or none: any control within bounds.
+action_grid: ~

@@ -19,3 +19,12 @@ distance_weights: [1, 0]
 dt: 0.1
 # The official Monte-Carlo planners propagate for a fixed 1 s (use_fixed_sampling_time).
 edge_duration_steps: [10, 10]
+# The official action set (GBRRT's maneuver library, trial_scripts/compare_*.py): v in
+# {+-1, ..., +-5} m/s times w in {0, +-pi/18, ..., +-9 pi/18} rad/s, 190 actions. The default
+# bundle is these 190 actions for 1 s each, and the Monte-Carlo planners draw from them.
+# Unlike the official library (tools/generate_discrete_eb.py), whose stored end states come
+# from trapezoidal speed profiles while planning replays the peak (v, w) as a constant, every
+# edge here applies its constant (v, w) throughout, so stored and replayed motions agree.
+action_grid:
+  - [-5, -4, -3, -2, -1, 1, 2, 3, 4, 5]
+  - [-1.5707963267948966, -1.3962634015954636, -1.2217304763960306, -1.0471975511965976, -0.8726646259971648, -0.6981317007977318, -0.5235987755982988, -0.3490658503988659, -0.17453292519943295, 0.0, 0.17453292519943295, 0.3490658503988659, 0.5235987755982988, 0.6981317007977318, 0.8726646259971648, 1.0471975511965976, 1.2217304763960306, 1.3962634015954636, 1.5707963267948966]

@@ -86,15 +86,24 @@ void addRandomFamily(const Node& spec, std::vector<ManifestScenario>& out) {
   }
 }
 
+// A file, given as its path or as {path, trials}: a scenario of its own trial count, as the
+// official benchmark's fixed worlds (50 trials) beside its tiers (10 worlds x 5).
+void addScenarioFile(const Node& path_node, int trials, const std::filesystem::path& base_dir,
+                     std::vector<ManifestScenario>& out) {
+  const std::filesystem::path relative = path_node.field().text();
+  const std::filesystem::path path = (base_dir / relative).lexically_normal();
+  if (!std::filesystem::is_regular_file(path)) path_node.fail("no such scenario file: " + path.string());
+  out.push_back({path.stem().string(), path.string(), "", 0, trials});
+}
+
 void addScenario(const Node& item, const std::filesystem::path& base_dir, std::vector<ManifestScenario>& out) {
-  if (item.yaml.IsMap()) {
+  if (!item.yaml.IsMap()) return addScenarioFile(item, 0, base_dir, out);
+  if (item.yaml["random"]) {
     expectOnlyKeys(item, {"random"});
     return addRandomFamily(required(item, "random"), out);
   }
-  const std::filesystem::path relative = item.field().text();
-  const std::filesystem::path path = (base_dir / relative).lexically_normal();
-  if (!std::filesystem::is_regular_file(path)) item.fail("no such scenario file: " + path.string());
-  out.push_back({path.stem().string(), path.string(), "", 0});
+  expectOnlyKeys(item, {"path", "trials"});
+  addScenarioFile(required(item, "path"), static_cast<int>(integer(required(item, "trials"), 1)), base_dir, out);
 }
 
 std::vector<ManifestScenario> parseScenarios(const Node& node, const std::filesystem::path& base_dir) {
@@ -202,8 +211,10 @@ std::vector<PlannerConfig> parsePlanners(const Node& node) {
 nlohmann::json Manifest::canonical() const {
   nlohmann::json scenario_list = nlohmann::json::array();
   for (const ManifestScenario& s : scenarios) {
-    scenario_list.push_back(s.isRandom() ? nlohmann::json{{"label", s.label}, {"difficulty", s.random_difficulty}, {"seed", s.random_seed}}
-                                         : nlohmann::json{{"label", s.label}, {"path", s.path}});
+    nlohmann::json entry = s.isRandom() ? nlohmann::json{{"label", s.label}, {"difficulty", s.random_difficulty}, {"seed", s.random_seed}}
+                                        : nlohmann::json{{"label", s.label}, {"path", s.path}};
+    if (s.trials > 0) entry["trials"] = s.trials;  // absent otherwise, so older manifests keep their hash
+    scenario_list.push_back(std::move(entry));
   }
   nlohmann::json planner_list = nlohmann::json::array();
   for (const PlannerConfig& p : planners) planner_list.push_back({{"planner", p.planner}, {"params", p.params}, {"label", p.label}});

@@ -18,6 +18,7 @@ struct ManifestScenario {
   std::string path;   // absolute or relative to the working directory; empty for random ones
   std::string random_difficulty;
   std::uint64_t random_seed = 0;
+  int trials = 0;  // `{path: FILE, trials: N}`: this scenario's own trial count; 0: the manifest's
 
   bool isRandom() const { return path.empty(); }
 };
@@ -46,7 +47,12 @@ struct Manifest {
   // their comments or key order) give equal text, and its hash identifies a results folder.
   nlohmann::json canonical() const;
   std::uint64_t hash() const;
-  std::size_t trialCount() const { return scenarios.size() * planners.size() * static_cast<std::size_t>(trials); }
+  int trialsOf(const ManifestScenario& scenario) const { return scenario.trials > 0 ? scenario.trials : trials; }
+  std::size_t trialCount() const {
+    std::size_t per_config = 0;
+    for (const ManifestScenario& s : scenarios) per_config += static_cast<std::size_t>(trialsOf(s));
+    return per_config * planners.size();
+  }
 };
 
 // Parses and checks a manifest; scenario paths are resolved against the manifest's folder.

@@ -71,6 +71,18 @@ TEST(Manifest, ExpandsRandomFamilies) {
   EXPECT_EQ(single.scenarios.size(), 2u);
 }
 
+TEST(Manifest, AScenarioMayHaveItsOwnTrialCount) {
+  const Manifest m = parse(withLine("scenarios", "scenarios: [{path: scenarios/hard.yaml, trials: 5}, scenarios/easy.yaml]"));
+  ASSERT_EQ(m.scenarios.size(), 2u);
+  EXPECT_EQ(m.scenarios[0].label, "hard");
+  EXPECT_EQ(m.trialsOf(m.scenarios[0]), 5);
+  EXPECT_EQ(m.trialsOf(m.scenarios[1]), 2);          // the manifest's trials
+  EXPECT_EQ(m.trialCount(), (5u + 2u) * 2u);          // two k_bias configurations
+  EXPECT_NE(m.hash(), parse(withLine("scenarios", "scenarios: [{path: scenarios/hard.yaml, trials: 6}, scenarios/easy.yaml]")).hash());
+  // The map form with the manifest's own count is not the plain path: its trials are explicit.
+  EXPECT_EQ(parse(withLine("scenarios", "scenarios: [scenarios/easy.yaml]")).canonical()["scenarios"][0].count("trials"), 0u);
+}
+
 TEST(Manifest, HashIgnoresLayoutButNotContent) {
   const std::string base = withLine("", "");
   const Manifest a = parse(base);
@@ -81,7 +93,8 @@ TEST(Manifest, HashIgnoresLayoutButNotContent) {
 }
 
 TEST(Manifest, ShippedManifestsParse) {
-  for (const char* name : {"quick", "main_results", "unicycle_car", "ablation_directionality_strategy", "ablation_n", "randomized"}) {
+  for (const char* name : {"quick", "main_results", "unicycle_car", "ablation_directionality_strategy", "ablation_n", "randomized",
+                           "official_table2"}) {
     SCOPED_TRACE(name);
     const Manifest m = loadManifest(kDir + "/" + name + ".yaml");
     EXPECT_GT(m.trialCount(), 0u);
@@ -122,6 +135,9 @@ TEST(ManifestErrors, Scenarios) {
   expectError(withLine("scenarios", "scenarios: [{random: {difficulty: easy, count: 1, seed: 1, size: 3}}]"), "scenarios[0].random.size",
               "unknown key");
   expectError(withLine("scenarios", "scenarios: [{randum: {}}]"), "scenarios[0].randum", "unknown key");
+  expectError(withLine("scenarios", "scenarios: [{path: scenarios/easy.yaml, trials: 0}]"), "scenarios[0].trials", "whole number >= 1");
+  expectError(withLine("scenarios", "scenarios: [{trials: 3}]"), "scenarios[0].path", "missing");
+  expectError(withLine("scenarios", "scenarios: [{path: scenarios/nowhere.yaml, trials: 3}]"), "scenarios[0].path", "no such scenario file");
 }
 
 TEST(ManifestErrors, Planners) {

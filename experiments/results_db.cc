@@ -132,7 +132,7 @@ void ResultsDatabase::insertSetup(const Manifest& manifest) {
                                            : "scenario file: " + s.path;
     experiment.bind(1, s.label)
         .bind(2, manifest.time_limit_s)
-        .bind(3, static_cast<std::int64_t>(manifest.trials))
+        .bind(3, static_cast<std::int64_t>(manifest.trialsOf(s)))
         .bind(4, host)
         .bind(5, cpu)
         .bind(6, date)

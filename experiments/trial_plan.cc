@@ -25,7 +25,7 @@ std::vector<TrialSpec> enumerateTrials(const Manifest& manifest) {
   trials.reserve(manifest.trialCount());
   for (std::size_t s = 0; s < manifest.scenarios.size(); ++s) {
     for (std::size_t c = 0; c < manifest.planners.size(); ++c) {
-      for (int t = 0; t < manifest.trials; ++t) {
+      for (int t = 0; t < manifest.trialsOf(manifest.scenarios[s]); ++t) {
         const std::string& scenario = manifest.scenarios[s].label;
         const std::string& config = manifest.planners[c].label;
         trials.push_back({s, c, t, trialSeed(manifest.seed, scenario, config, t), fmt::format("{}/{}/{}", scenario, config, t)});

@@ -26,3 +26,5 @@ bboe_add_gtest(bboe_experiments_test
 # the committed tier files (numpy from Debian's python3-numpy, hence the system interpreter).
 add_test(NAME OfficialTiers.GeneratorMatchesTheGoldenWorldAndTheCommittedFiles
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/generate_tiers_test.py)
+add_test(NAME OfficialBenchmark.SideBySideTableFromRuns
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/side_by_side_test.py)

@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""side_by_side.py on made-up runs: columns, row matching, success over all trials, times
+over successful ones, and the BBoE/GBRRT ratio within each implementation."""
+
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "report"))
+import side_by_side  # noqa: E402
+from results_data import Run  # noqa: E402
+
+BBOE = {"N": 5, "k_bias": 0.85}
+GBRRT40 = {"propagations": 40}
+
+
+def run(experiment, planner, params, solved, time, cost=100.0):
+    return Run(experiment, planner, planner, params, solved, time, cost if solved else None)
+
+
+PUBLISHED = {"from_logs": {"hard": {
+    "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.2, "median_time_s": 0.1, "mean_cost": 170.0},
+    "GBRRT-MC": {"trials": 50, "successes": 49, "mean_time_s": 0.4, "median_time_s": 0.2, "mean_cost": 160.0}}}}
+
+
+class SideBySideTest(unittest.TestCase):
+    def test_columns_of_scenario_labels(self):
+        self.assertEqual(side_by_side.column_of("unicycle"), "unicycle")
+        self.assertEqual(side_by_side.column_of("very_hard_47131"), "very_hard")
+        self.assertEqual(side_by_side.column_of("hard_46131"), "hard")
+        self.assertIsNone(side_by_side.column_of("corridor_3"))
+
+    def test_rows_tell_configurations_apart(self):
+        plain = run("hard_1", "bboe", BBOE, True, 0.1)
+        tried = run("hard_1", "bboe", dict(BBOE, skip_tried=True), True, 0.1)
+        self.assertTrue(side_by_side.matches(plain, "bboe", {"skip_tried": None}))
+        self.assertFalse(side_by_side.matches(tried, "bboe", {"skip_tried": None}))
+        self.assertTrue(side_by_side.matches(tried, "bboe", {"skip_tried": True}))
+        self.assertFalse(side_by_side.matches(run("hard_1", "gbrrt", {"propagations": 10}, True, 1), "gbrrt", GBRRT40))
+
+    def test_table_counts_failures_in_success_only_and_gives_both_ratios(self):
+        runs = [run("hard_1", "bboe", BBOE, True, 0.1), run("hard_2", "bboe", BBOE, True, 0.3),
+                run("hard_1", "bboe", BBOE, False, 5.0),
+                run("hard_1", "gbrrt", GBRRT40, True, 0.8), run("hard_2", "gbrrt", GBRRT40, True, 0.8)]
+        text = side_by_side.build(runs, PUBLISHED)
+        bboe_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | BBoE | bboe |"))
+        self.assertIn("67 % (2/3)", bboe_row)
+        self.assertIn("0.200 / 0.200", bboe_row)  # the 5 s failure is not in the mean
+        self.assertIn("100 % (50/50)", bboe_row)
+        ratio_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | 0."))
+        self.assertIn("| 0.25 |", ratio_row)   # ours: 0.2 / 0.8
+        self.assertIn("| 0.50 |", ratio_row)   # theirs: 0.2 / 0.4
+        self.assertTrue(ratio_row.rstrip().endswith("yes |"))
+
+
+if __name__ == "__main__":
+    unittest.main()

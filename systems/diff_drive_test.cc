@@ -43,16 +43,16 @@ TEST_F(DiffDriveTest, ZeroTurnRateDrivesAStraightLine) {
   expectStatesNear(*system_, end, makeState({1.0 + v * t * std::cos(yaw), -2.0 + v * t * std::sin(yaw), yaw}), 1e-12);
 }
 
-TEST_F(DiffDriveTest, ConstantTurnRateDrivesAnArcOfRadiusVOverW) {
-  const double v = 0.5;
-  const double w = 0.5;
-  const int steps = 10;
-  const double t = steps * system_->dt();
-  const State end = integrate(*system_, makeState({0.0, 0.0, 0.0}), makeControl({v, w}), steps);
+// From pose 0, a constant (v, w) for `steps` steps ends on the circle of radius v / w.
+void expectArcOfRadiusVOverW(const System& system, double v, double w, int steps) {
+  const double t = steps * system.dt();
+  const State end = integrate(system, makeState({0.0, 0.0, 0.0}), makeControl({v, w}), steps);
   const double r = v / w;
-  expectStatesNear(*system_, end, makeState({r * std::sin(w * t), r * (1.0 - std::cos(w * t)), w * t}),
-                   arcErrorBound(t, system_->dt(), v, w));
+  expectStatesNear(system, end, makeState({r * std::sin(w * t), r * (1.0 - std::cos(w * t)), w * t}),
+                   arcErrorBound(t, system.dt(), v, w));
 }
+
+TEST_F(DiffDriveTest, ConstantTurnRateDrivesAnArcOfRadiusVOverW) { expectArcOfRadiusVOverW(*system_, 0.5, 0.5, 10); }
 
 TEST_F(DiffDriveTest, FootprintIsTheBoxCentredOnThePose) {
   Footprint footprint;
@@ -65,18 +65,6 @@ TEST_F(DiffDriveTest, FootprintIsTheBoxCentredOnThePose) {
   EXPECT_NEAR(box.max_y, 2.0 + 0.125 + 0.1, 1e-12);
   EXPECT_NEAR(system_->boundingRadius(), std::hypot(0.25, 0.125), 1e-12);
 }
-
-}  // namespace
-}  // namespace bboe
-
-namespace bboe {
-namespace {
-
-using testing::arcErrorBound;
-using testing::expectStatesNear;
-using testing::integrate;
-using testing::makeControl;
-using testing::makeState;
 
 class OfficialUnicycleTest : public ::testing::Test {
  protected:
@@ -94,14 +82,7 @@ TEST_F(OfficialUnicycleTest, ModelIsTheOfficialBboeUnicycle) {
 }
 
 TEST_F(OfficialUnicycleTest, FullTurnRateAtTopSpeedDrivesAnArcOfRadiusVOverW) {
-  const double v = 5.0;
-  const double w = std::numbers::pi / 2;
-  const int steps = 10;
-  const double t = steps * system_->dt();
-  const State end = integrate(*system_, makeState({0.0, 0.0, 0.0}), makeControl({v, w}), steps);
-  const double r = v / w;
-  expectStatesNear(*system_, end, makeState({r * std::sin(w * t), r * (1.0 - std::cos(w * t)), w * t}),
-                   arcErrorBound(t, system_->dt(), v, w));
+  expectArcOfRadiusVOverW(*system_, 5.0, std::numbers::pi / 2, 10);
 }
 
 TEST_F(OfficialUnicycleTest, FootprintIsADiscPolygonThatHoldsTheDiscWhateverTheYaw) {

@@ -2,26 +2,14 @@
 // exact-constructions kernel (intersection points are new coordinates) and a heavy header.
 
 #include <CGAL/Boolean_set_operations_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
 
 #include <iterator>
 
+#include "framework/world/exact_polygon.h"
 #include "framework/world/world.h"
 
 namespace bboe {
-namespace {
-
-using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using ExactPolygon = CGAL::Polygon_2<ExactKernel>;
-
-ExactPolygon toExact(const Polygon& polygon) {
-  ExactPolygon exact;
-  for (const Point2& p : polygon.vertices) exact.push_back({p.x, p.y});
-  return exact;
-}
-
-}  // namespace
 
 double World::obstacleArea() const {
   if (obstacles_.empty()) return 0.0;

@@ -1,6 +1,7 @@
 // The named planners on the shipped `easy` scenario: success (never time) and validation.
 #include <gtest/gtest.h>
 
+#include "framework/bundle/default_bundle.h"
 #include "framework/core/random.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/scenario/scenario.h"
@@ -44,7 +45,8 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
 // The issues ask bboe and bboe_uni for seeds 1..20, every baseline and OMPL peer for 1..10.
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
                          ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20),
-                                           std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10)),
+                                           std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10),
+                                           std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10)),
                          [](const auto& info) { return std::get<0>(info.param); });
 
 #ifdef BBOE_HAVE_OMPL
@@ -68,7 +70,7 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
       loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
-  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe"}) {
+  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
@@ -82,6 +84,33 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
         bool in_set = false;
         for (std::size_t a = 0; a < actionCount(grid) && !in_set; ++a) in_set = actionOf(grid, a) == segment.control;
         EXPECT_TRUE(in_set) << name << " seed " << seed << ": (" << segment.control.transpose() << ") is not an action";
+      }
+    }
+  }
+}
+
+// The -EB planners move only by (control, duration) pairs of bundle edges; on the unicycle the
+// edges drawn are near the node's (v, w), so the drawn start velocities come from the bundle too.
+TEST(BundleDrawnMonteCarlo, EverySegmentIsABundleEdgesControlAndDuration) {
+  for (const std::string scenario_file : {"easy.yaml", "unicycle.yaml"}) {
+    const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + scenario_file, builtinSystems());
+    const EdgeBundle& bundle = defaultBundle(*scenario.system);
+    for (const std::string name : {"rrt_eb", "gbrrt_eb"}) {
+      std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+      PlanningProblem problem;
+      problem.scenario = &scenario;
+      problem.seed = 4;
+      const PlanResult result = planner->solve(problem, Termination(600.0, kIterationBudget));
+      ASSERT_TRUE(result.solution.solved) << name << " on " << scenario_file;
+      EXPECT_TRUE(validateSolution(scenario, result.solution).valid) << name << " on " << scenario_file;
+      for (const Segment& segment : result.solution.segments) {
+        bool from_bundle = false;
+        for (std::size_t e = 0; e < bundle.size() && !from_bundle; ++e) {
+          from_bundle = bundle.control(e) == segment.control &&
+                        std::abs(bundle.steps(e) * scenario.system->dt() - segment.duration) < 1e-9;
+        }
+        EXPECT_TRUE(from_bundle) << name << " on " << scenario_file << ": (" << segment.control.transpose() << ") for "
+                                 << segment.duration << " s is no bundle edge";
       }
     }
   }

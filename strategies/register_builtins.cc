@@ -18,9 +18,10 @@ PlannerEntry bundlePlanner(std::string name, std::string directionality, BundleR
           }};
 }
 
-PlannerEntry monteCarloPlanner(std::string name, std::string directionality, std::string summary) {
-  return {name, std::move(summary), [name, directionality] {
-            return bboe::directionality(directionality).make(name, makeMonteCarloExtenderFactory());
+PlannerEntry monteCarloPlanner(std::string name, std::string directionality, std::string summary,
+                               ControlSource source = ControlSource::kSampled) {
+  return {name, std::move(summary), [name, directionality, source] {
+            return bboe::directionality(directionality).make(name, makeMonteCarloExtenderFactory(source));
           }};
 }
 
@@ -41,6 +42,10 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add(bundlePlanner("bboe_uni_no_strategy", "unidirectional", no_strategy, "ablation: unidirectional, best of K = 100 random near edges"));
   r.add(monteCarloPlanner("gbrrt", "bidirectional", "GBRRT (Nayak & Otte 2022): Alg. 1 with Monte-Carlo propagation in both trees"));
   r.add(monteCarloPlanner("rrt", "unidirectional", "goal-biased Monte-Carlo RRT"));
+  r.add(monteCarloPlanner("gbrrt_eb", "bidirectional", "GBRRT whose propagations take (control, duration) from random near bundle edges (the official GBRRT-EB)",
+                          ControlSource::kBundle));
+  r.add(monteCarloPlanner("rrt_eb", "unidirectional", "goal-biased RRT whose propagations take (control, duration) from random near bundle edges (the official RRT-EB)",
+                          ControlSource::kBundle));
 #ifdef BBOE_HAVE_OMPL
   registerOmplPlanners(r);
 #endif

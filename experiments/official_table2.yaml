@@ -14,8 +14,9 @@
 # k_bias = 0.85, delta_hr = 7, gamma = 14, k_exploit = 0.8 (theta: every edge is near, as here
 # for a pose-only system); GBRRT-MC 40 extension trials (`propagations`, swept 10/20/40 to show
 # its effect) with the same delta_hr, gamma and k_exploit; RRT-MC 40 trials, goal bias 0.05;
-# BoE goal bias 0.05. The official iteration caps (10 000 per tier trial, 100 000 for BoE and on
-# the fixed world) bind only for its dB-RRT planners, which are not built here.
+# BoE goal bias 0.05. The -EB variants take (control, duration) from random bundle edges. The
+# official iteration caps (10 000 per tier trial, 100 000 for BoE and on the fixed world) bind
+# only for its dB-RRT planners, which are not built here.
 name: official_table2
 scenarios:
   - {path: scenarios/official/unicycle.yaml, trials: 50}
@@ -65,7 +66,9 @@ planners:
   - {name: bboe, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8, skip_tried: true, pop_once: true}}
   - {name: bboe_table, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: gbrrt, params: {propagations: [10, 20, 40], delta_hr: 7, gamma: 14, p_exploit: 0.8}}
+  - {name: gbrrt_eb, params: {propagations: 40, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: rrt, params: {propagations: 40, goal_bias: 0.05}}
+  - {name: rrt_eb, params: {propagations: 40, goal_bias: 0.05}}
   - {name: boe, params: {goal_bias: 0.05}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.
   - {name: ompl.rrt}

@@ -32,12 +32,14 @@ ROWS = [
     ("GBRRT-MC", "gbrrt", {"propagations": 40}),
     (None, "gbrrt", {"propagations": 20}),
     (None, "gbrrt", {"propagations": 10}),
+    ("GBRRT-EB", "gbrrt_eb", {}),
     ("RRT-MC", "rrt", {}),
+    ("RRT-EB", "rrt_eb", {}),
     ("BoE", "boe", {}),
     (None, "ompl.rrt", {}),
 ]
 # Official rows with no counterpart here yet, listed so that the gaps show.
-UNMATCHED_OFFICIAL = ["RRT-EB", "SST-MC", "SST-EB", "GBRRT-EB", "Db-RRT-F", "Db-RRT-C"]
+UNMATCHED_OFFICIAL = ["SST-MC", "SST-EB", "Db-RRT-F", "Db-RRT-C"]
 
 
 def column_of(experiment):

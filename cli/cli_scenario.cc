@@ -20,7 +20,6 @@ std::string stateText(const State& x) { return fmt::format("[{}]", fmt::join(x.b
 void printSummary(const Scenario& s) {
   const Aabb& b = s.world.bounds();
   const double world_area = (b.max_x - b.min_x) * (b.max_y - b.min_y);
-  const std::string yaw = s.goal.yaw_tolerance < 0.0 ? "yaw free" : fmt::format("yaw within {} rad", s.goal.yaw_tolerance);
   fmt::print("name:      {}\n", s.name);
   fmt::print("system:    {}\n", s.system->name());
   fmt::print("bounds:    [{}, {}] to [{}, {}] ({} m x {} m)\n", b.min_x, b.min_y, b.max_x, b.max_y, b.max_x - b.min_x,
@@ -28,7 +27,7 @@ void printSummary(const Scenario& s) {
   fmt::print("obstacles: {}\n", s.world.obstacles().size());
   fmt::print("coverage:  {:.1f} %\n", 100.0 * s.world.obstacleArea() / world_area);
   fmt::print("start:     {}\n", stateText(s.start));
-  fmt::print("goal:      {} (within {} m, {})\n", stateText(s.goal.goal), s.goal.position_tolerance, yaw);
+  fmt::print("goal:      {} ({})\n", stateText(s.goal.goal), s.goal.describe());
   fmt::print("distance:  {:.2f} m (start to goal, straight line)\n", System::positionDistance(s.start, s.goal.goal));
 }
 

@@ -4,10 +4,13 @@ set(BBOE_SYSTEM_MODELS
   ${CMAKE_CURRENT_SOURCE_DIR}/models/diff_drive.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/models/unicycle.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/models/car_with_trailer.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/models/official_unicycle.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/official_unicycle.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/official_car_with_trailer.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/treaded_vehicle.yaml)
 bboe_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc
   FILES ${BBOE_SYSTEM_MODELS}
-  SYMBOLS kDiffDriveModelYaml kUnicycleModelYaml kCarWithTrailerModelYaml kOfficialUnicycleModelYaml)
+  SYMBOLS kDiffDriveModelYaml kUnicycleModelYaml kCarWithTrailerModelYaml kOfficialUnicycleModelYaml
+          kOfficialCarWithTrailerModelYaml kTreadedVehicleModelYaml)
 
 add_library(bboe_systems STATIC
   system.cc
@@ -16,6 +19,8 @@ add_library(bboe_systems STATIC
   diff_drive.cc
   unicycle.cc
   car_with_trailer.cc
+  official_car_with_trailer.cc
+  treaded_vehicle.cc
   system_registry.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc)
 target_link_libraries(bboe_systems PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt)
@@ -26,6 +31,8 @@ bboe_add_gtest(bboe_systems_test
     diff_drive_test.cc
     unicycle_test.cc
     car_with_trailer_test.cc
+    official_car_with_trailer_test.cc
+    treaded_vehicle_test.cc
     pose_transform_test.cc
     system_registry_test.cc
     model_reader_test.cc

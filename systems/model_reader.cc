@@ -112,6 +112,11 @@ void readSharedModelValues(const ModelReader& model, SystemDescription& descript
   description.distance_weights[0] = weights[0];  // x and y share the position weight
   for (int i = 1; i < dim; ++i) description.distance_weights[i] = weights[i - 1];
 
+  if (model.has("bundle_edges")) {
+    const double edges = model.number("bundle_edges", NumberRange::kPositive);
+    if (edges != std::floor(edges) || edges > 1e8) model.fail("bundle_edges", fmt::format("{} is not a whole number up to 1e8", edges));
+    description.bundle_edges = static_cast<std::size_t>(edges);
+  }
   if (model.has("action_grid")) {
     description.action_grid = model.numberLists("action_grid", static_cast<std::size_t>(description.control_dim));
     if (const auto problem = actionGridProblem(description.action_grid, description.control_bounds)) {

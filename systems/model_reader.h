@@ -47,7 +47,7 @@ class ModelReader {
 };
 
 // Reads what every system shares: dt, edge_duration_steps, distance_weights and the optional
-// action_grid. dynobench lists one weight for (x, y) and one for each further component; they
+// bundle_edges and action_grid. dynobench lists one weight for (x, y) and one for each further component; they
 // are expanded to one per component. description.state_dim and the control bounds must
 // already be set (the action grid must lie within them).
 void readSharedModelValues(const ModelReader& model, SystemDescription& description);

@@ -85,13 +85,13 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Every key of the embedded model is required, but the optional action set: the factory, given
 // a model without it, names it.
-class MissingKeyTest : public ::testing::TestWithParam<const char*> {};
+class MissingKeyTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   const SystemEntry& entry = *builtinSystems().find(GetParam());
   // Kept so dynobench's car1_v0.yaml loads as is; it only feeds dynobench's time heuristic.
   const std::set<std::string> unused = {"max_angular_vel"};
-  const std::set<std::string> optional = {"action_grid"};
+  const std::set<std::string> optional = {"action_grid", "bundle_edges"};
   const YAML::Node defaults = YAML::Load(std::string(entry.default_model_yaml));
   for (const auto& item : defaults) {
     const std::string key = item.first.as<std::string>();
@@ -107,8 +107,7 @@ TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest,
-                         ::testing::Values("diff_drive", "official_unicycle", "unicycle", "car_with_trailer"));
+INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest, ::testing::ValuesIn(builtinSystems().names()));
 
 TEST(ModelReaderTest, RefusesANonMapModel) {
   EXPECT_THROW(ModelReader(YAML::Load("[1, 2]"), "list.yaml"), InputError);

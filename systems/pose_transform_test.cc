@@ -86,7 +86,7 @@ TEST_P(PoseTransformTest, NonPoseCoordinatesAreInvariant) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, PoseTransformTest, ::testing::Values("diff_drive", "unicycle", "car_with_trailer"));
+INSTANTIATE_TEST_SUITE_P(AllSystems, PoseTransformTest, ::testing::ValuesIn(builtinSystems().names()));
 
 }  // namespace
 }  // namespace bboe

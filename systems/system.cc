@@ -1,5 +1,6 @@
 #include "systems/system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -20,13 +21,25 @@ State System::step(const State& x, const Control& u) const { return stepBy(x, u,
 
 State System::stepBy(const State& x, const Control& u, double h) const {
   State k1(d_.state_dim), k2(d_.state_dim), k3(d_.state_dim), k4(d_.state_dim);
-  derivative(x, u, k1);
-  derivative(x + 0.5 * h * k1, u, k2);
-  derivative(x + 0.5 * h * k2, u, k3);
-  derivative(x + h * k3, u, k4);
+  if (d_.saturated_indices.empty()) {
+    derivative(x, u, k1);
+    derivative(x + 0.5 * h * k1, u, k2);
+    derivative(x + 0.5 * h * k2, u, k3);
+    derivative(x + h * k3, u, k4);
+  } else {
+    derivative(saturated(x), u, k1);
+    derivative(saturated(x + 0.5 * h * k1), u, k2);
+    derivative(saturated(x + 0.5 * h * k2), u, k3);
+    derivative(saturated(x + h * k3), u, k4);
+  }
   State next = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   for (int a : d_.angle_indices) next[a] = wrapAngle(next[a]);
-  return next;
+  return d_.saturated_indices.empty() ? next : saturated(next);
+}
+
+State System::saturated(State x) const {
+  for (int i : d_.saturated_indices) x[i] = std::clamp(x[i], d_.state_bounds.lower[i], d_.state_bounds.upper[i]);
+  return x;
 }
 
 double System::distance(const State& a, const State& b) const {
@@ -84,6 +97,8 @@ std::uint64_t System::parameterHash() const {
   hashBytes(hash, &d_.min_edge_steps, sizeof d_.min_edge_steps);
   hashBytes(hash, &d_.max_edge_steps, sizeof d_.max_edge_steps);
   for (int i = 0; i < d_.state_dim; ++i) hashDouble(hash, d_.distance_weights[i]);
+  for (int i : d_.saturated_indices) hashBytes(hash, &i, sizeof i);
+  hashBytes(hash, &d_.bundle_edges, sizeof d_.bundle_edges);
   for (const std::vector<double>& values : d_.action_grid) {
     const std::size_t count = values.size();
     hashBytes(hash, &count, sizeof count);

@@ -13,6 +13,9 @@
 
 namespace bboe {
 
+// Edges of a system's default bundle unless its model says otherwise.
+inline constexpr std::size_t kDefaultBundleEdges = 10000;
+
 // The model's numbers, as parsed from its YAML file. Derived systems fill the fields they use.
 struct SystemDescription {
   std::string name;                 // registry name, e.g. "diff_drive"
@@ -32,6 +35,12 @@ struct SystemDescription {
   // do not), so parameterHash leaves them out.
   double max_acceleration = std::numeric_limits<double>::infinity();
   double max_angular_acceleration = std::numeric_limits<double>::infinity();
+  // State components held within their state bounds, as the official BBoE models saturate
+  // their speeds: clamped in every RK4 stage and after every step, so a motion never leaves
+  // the bounds through them. Empty for dynobench's models, which refuse such motions instead.
+  std::vector<int> saturated_indices;
+  // How many edges the default bundle samples (model key `bundle_edges`).
+  std::size_t bundle_edges = kDefaultBundleEdges;
   // The robot's discrete action set, if it has one (model key `action_grid`): the Monte-Carlo
   // planners then draw controls from it, and the default bundle is the set itself, one edge
   // per action. Empty: any control within bounds.
@@ -61,7 +70,8 @@ class System {
   // The state's time derivative under a constant control.
   virtual void derivative(const State& x, const Control& u, State& x_dot) const = 0;
 
-  // One classic RK4 step of length dt(); angle components are wrapped into [-pi, pi).
+  // One classic RK4 step of length dt(); angle components are wrapped into [-pi, pi), and
+  // saturated components clamped to their bounds (see SystemDescription::saturated_indices).
   State step(const State& x, const Control& u) const;
   // The same RK4 step with length h; a negative h integrates backward in time (the
   // Monte-Carlo reverse trees).
@@ -104,6 +114,8 @@ class System {
   static void hashBytes(std::uint64_t& hash, const void* data, std::size_t size);
   static void hashDouble(std::uint64_t& hash, double v) { hashBytes(hash, &v, sizeof v); }
 
+  // x with its saturated components clamped to their state bounds.
+  State saturated(State x) const;
   // Constraints that couple components, beyond the per-component bounds (e.g. a hitch angle
   // limit). Called by stateInBounds on a finite, in-bounds state.
   virtual bool satisfiesStateConstraints(const State& /*x*/) const { return true; }

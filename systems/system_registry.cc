@@ -8,6 +8,8 @@
 #include "framework/core/input_error.h"
 #include "systems/car_with_trailer.h"
 #include "systems/diff_drive.h"
+#include "systems/official_car_with_trailer.h"
+#include "systems/treaded_vehicle.h"
 #include "systems/unicycle.h"
 
 namespace bboe {
@@ -40,6 +42,12 @@ YAML::Node loadModelOverDefaults(const SystemEntry& entry, const std::string& mo
 void SystemRegistry::add(SystemEntry entry) {
   if (find(entry.name) != nullptr) throw std::logic_error("system registered twice: " + entry.name);
   entries_.push_back(std::move(entry));
+}
+
+std::vector<std::string> SystemRegistry::names() const {
+  std::vector<std::string> out;
+  for (const SystemEntry& entry : entries_) out.push_back(entry.name);
+  return out;
 }
 
 const SystemEntry* SystemRegistry::find(const std::string& name_or_alias) const {
@@ -79,6 +87,8 @@ void registerBuiltinSystems(SystemRegistry& registry) {
   registry.add(officialUnicycleEntry());
   registry.add(unicycleEntry());
   registry.add(carWithTrailerEntry());
+  registry.add(officialCarWithTrailerEntry());
+  registry.add(treadedVehicleEntry());
 }
 
 const SystemRegistry& builtinSystems() {

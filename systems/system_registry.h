@@ -35,6 +35,7 @@ class SystemRegistry {
   // By name or alias; nullptr when unknown.
   const SystemEntry* find(const std::string& name_or_alias) const;
   const std::vector<SystemEntry>& entries() const { return entries_; }
+  std::vector<std::string> names() const;
 
   // The system with its embedded default model, or with a model file's values on top of it.
   // Throws InputError for an unknown name or a bad model. Defaults are built once and shared.

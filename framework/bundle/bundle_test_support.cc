@@ -6,7 +6,7 @@
 namespace bboe::testing {
 
 const std::vector<std::string>& builtinSystemNames() {
-  static const std::vector<std::string> names = {"diff_drive", "unicycle", "car_with_trailer"};
+  static const std::vector<std::string> names = builtinSystems().names();
   return names;
 }
 

@@ -30,7 +30,7 @@ std::filesystem::path bundleCacheDirectory() {
 }
 
 BundleGenerationOptions defaultBundleOptions(const System& system) {
-  if (system.actionGrid().empty()) return {kDefaultBundleEdges, kDefaultBundleSeed, {}};
+  if (system.actionGrid().empty()) return {system.description().bundle_edges, kDefaultBundleSeed, {}};
   return {actionCount(system.actionGrid()), kDefaultBundleSeed, system.actionGrid()};
 }
 

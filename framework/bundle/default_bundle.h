@@ -1,5 +1,6 @@
 #pragma once
-// The default bundle of a system, used when no --bundle is given: 10 000 edges from a fixed
+// The default bundle of a system, used when no --bundle is given: 10 000 edges (or the model's
+// bundle_edges, or its action set) from a fixed
 // seed, generated on first use and cached per user in
 //   $BBOE_CACHE_DIR, else $XDG_CACHE_HOME/bboe, else ~/.cache/bboe,
 // as "<system>-<parameter hash, 16 hex digits>-v<format>-n<edges>-s<seed>.bboe". The file is
@@ -16,11 +17,11 @@
 
 namespace bboe {
 
-inline constexpr std::size_t kDefaultBundleEdges = 10000;
 inline constexpr std::uint64_t kDefaultBundleSeed = 20240917;
 
 // The system's action set, one edge per action, when it has one (the official unicycle's 190
-// maneuvers); otherwise kDefaultBundleEdges sampled edges. Seed kDefaultBundleSeed either way.
+// maneuvers); otherwise the model's bundle_edges sampled edges (kDefaultBundleEdges unless it
+// says otherwise). Seed kDefaultBundleSeed either way.
 BundleGenerationOptions defaultBundleOptions(const System& system);
 
 std::filesystem::path bundleCacheDirectory();

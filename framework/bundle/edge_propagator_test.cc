@@ -87,8 +87,9 @@ TEST_P(EdgePropagatorTest, FloatCheckIsNeverMorePermissiveThanReintegration) {
       EXPECT_FALSE(propagator.exactChecker().isValid(system_->step(reintegrated, bundle_.control(i)), ws_));
     }
   }
-  // The margin is a few micrometres: it should almost never change the verdict.
-  EXPECT_GT(placements, 1500);
+  // The margin is a few micrometres: it should almost never change the verdict. (The official
+  // models' 0.4 m discs fit into fewer places of this world than the 0.5 m boxes.)
+  EXPECT_GT(placements, 1000);
   EXPECT_GE(agreements, placements * 99 / 100);
 }
 

@@ -7,7 +7,7 @@ SvgDrawing drawScenario(const Scenario& scenario) {
   drawing.addWorld(scenario.world);
 
   const Point2 goal{scenario.goal.goal[0], scenario.goal.goal[1]};
-  drawing.addCircle(goal, scenario.goal.position_tolerance, SvgStyle{"red", "red", 0.15, 0.02, "goal-region"});
+  drawing.addCircle(goal, scenario.goal.positionRadius(), SvgStyle{"red", "red", 0.15, 0.02, "goal-region"});
 
   Footprint footprint;
   scenario.system->footprint(scenario.start, footprint);

@@ -54,6 +54,7 @@ TEST_P(StateKdTreeTest, MatchesBruteForce) {
 
 TEST_P(StateKdTreeTest, FindsNeighbourAcrossTheYawWrap) {
   const auto system = builtinSystems().makeDefault(GetParam());
+  if (system->distanceWeights()[2] == 0.0) GTEST_SKIP() << GetParam() << ": yaw does not count in its distance (the official models)";
   StateKdTree tree(*system);
   State a = State::Zero(system->stateDim());
   a[2] = 3.1;
@@ -69,7 +70,7 @@ TEST_P(StateKdTreeTest, FindsNeighbourAcrossTheYawWrap) {
   EXPECT_EQ(hits, std::vector<int>{1});
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, StateKdTreeTest, ::testing::Values("diff_drive", "unicycle", "car_with_trailer"));
+INSTANTIATE_TEST_SUITE_P(AllSystems, StateKdTreeTest, ::testing::ValuesIn(builtinSystems().names()));
 
 }  // namespace
 }  // namespace bboe

@@ -4,6 +4,7 @@
 #include "framework/scenario/scenario.h"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,7 +25,21 @@ namespace bboe {
 
 bool GoalRegion::contains(const State& x) const {
   if (System::positionDistance(x, goal) > position_tolerance) return false;
+  if (distance_metric && distance_metric->distance(x, goal) > distance_tolerance) return false;
   return yaw_tolerance < 0.0 || std::abs(angleDifference(x[2], goal[2])) <= yaw_tolerance;
+}
+
+double GoalRegion::positionRadius() const {
+  if (!distance_metric) return position_tolerance;
+  return std::min(position_tolerance, distance_tolerance / distance_metric->distanceWeights()[0]);
+}
+
+std::string GoalRegion::describe() const {
+  const std::string where = distance_metric ? fmt::format("within {} in the system's distance", distance_tolerance)
+                                            : fmt::format("within {} m", position_tolerance);
+  const std::string both = distance_metric && std::isfinite(position_tolerance) ? fmt::format(" and {} m", position_tolerance) : "";
+  const std::string yaw = yaw_tolerance < 0.0 ? "yaw free" : fmt::format("yaw within {} rad", yaw_tolerance);
+  return fmt::format("{}{}, {}", where, both, yaw);
 }
 
 namespace {
@@ -130,10 +145,17 @@ State readState(const YamlField& field, const StateValidityChecker& checker) {
   return x;
 }
 
-GoalRegion readGoalTolerance(const YamlField& root, State goal) {
+GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::shared_ptr<const System>& system) {
   GoalRegion region{std::move(goal)};
   const std::optional<YamlField> tolerance = root.optional("goal_tolerance");
   if (!tolerance) return region;
+  if (const std::optional<YamlField> distance = tolerance->optional("distance")) {
+    region.distance_tolerance = distance->number();
+    if (!(region.distance_tolerance > 0.0)) distance->fail("must be positive");
+    region.distance_metric = system;
+    // The ball alone decides, unless a position tolerance is given as well.
+    region.position_tolerance = std::numeric_limits<double>::infinity();
+  }
   if (const std::optional<YamlField> position = tolerance->optional("position")) {
     region.position_tolerance = position->number();
     if (!(region.position_tolerance > 0.0)) position->fail("must be positive");
@@ -171,7 +193,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const StateValidityChecker checker(*system, world);
   State start = readState(robot["start"], checker);
   State goal = readState(robot["goal"], checker);
-  GoalRegion goal_region = readGoalTolerance(root, std::move(goal));
+  GoalRegion goal_region = readGoalTolerance(root, std::move(goal), system);
 
   const std::string scenario_name =
       name ? name->text() : std::filesystem::path(source_name).stem().string();

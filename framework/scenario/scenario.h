@@ -17,8 +17,17 @@ struct GoalRegion {
   State goal;
   double position_tolerance = 0.5;  // metres, on (x, y)
   double yaw_tolerance = -1.0;      // radians on yaw; negative: yaw is free
+  // A ball in the system's own distance (System::distance, over the whole state with the
+  // model's weights), as the official BBoE goals (radius 0.6 in (dx, dy, 0.25 dv) for the car):
+  // used when `distance_metric` is set.
+  double distance_tolerance = 0.0;
+  std::shared_ptr<const System> distance_metric;
 
   bool contains(const State& x) const;
+  // The radius around the goal's (x, y) that holds every goal state's position.
+  double positionRadius() const;
+  // "within 0.5 m, yaw free", "within 0.6 of the goal in the system's distance, yaw free"
+  std::string describe() const;
 };
 
 struct Scenario {

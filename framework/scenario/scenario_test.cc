@@ -208,6 +208,27 @@ TEST(ScenarioParse, CirclesAndBuffersBecomeConservativePolygonsAndBounds) {
   EXPECT_LT(nearest, 1.52);
 }
 
+// The official BBoE goals: a ball in the system's own distance, velocity included, which the
+// writer keeps.
+TEST(ScenarioParse, ADistanceGoalIsABallInTheSystemsDistance) {
+  const Scenario car = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/car_with_trailer.yaml", builtinSystems());
+  State x = car.goal.goal;
+  x[0] += 0.5;
+  EXPECT_TRUE(car.goal.contains(x));
+  x[3] = 2.0;  // sqrt(0.5^2 + (0.25 * 2)^2) = 0.71 > 0.6: arriving too fast
+  EXPECT_FALSE(car.goal.contains(x));
+  x[0] = car.goal.goal[0];
+  EXPECT_TRUE(car.goal.contains(x));  // 0.5 <= 0.6
+  x[2] = 3.0;                          // yaw weighs 0 in the official distance
+  EXPECT_TRUE(car.goal.contains(x));
+  EXPECT_DOUBLE_EQ(car.goal.positionRadius(), 0.6);
+  const Scenario again = parseScenario(scenarioToYaml(car), "written.yaml", builtinSystems());
+  EXPECT_TRUE(again.goal.distance_metric != nullptr);
+  EXPECT_EQ(again.goal.distance_tolerance, 0.6);
+  EXPECT_FALSE(again.goal.contains(State(State::Zero(6))));
+  EXPECT_THROW(parseScenario(kValid + "goal_tolerance: {distance: 0}\n", "bad.yaml", builtinSystems()), InputError);
+}
+
 TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
   const std::vector<BadInput> cases = {
       {"unknown system", replaced("diff_drive", "hovercraft"), "robots[0].type"},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -124,7 +125,12 @@ std::string scenarioToYaml(const Scenario& scenario) {
   out << YAML::EndMap << YAML::EndSeq;
 
   out << YAML::Key << "goal_tolerance" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "position" << YAML::Value << numberText(scenario.goal.position_tolerance);
+  if (std::isfinite(scenario.goal.position_tolerance)) {
+    out << YAML::Key << "position" << YAML::Value << numberText(scenario.goal.position_tolerance);
+  }
+  if (scenario.goal.distance_metric) {
+    out << YAML::Key << "distance" << YAML::Value << numberText(scenario.goal.distance_tolerance);
+  }
   if (scenario.goal.yaw_tolerance >= 0.0) {
     out << YAML::Key << "yaw" << YAML::Value << numberText(scenario.goal.yaw_tolerance);
   }

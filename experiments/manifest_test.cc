@@ -94,7 +94,7 @@ TEST(Manifest, HashIgnoresLayoutButNotContent) {
 
 TEST(Manifest, ShippedManifestsParse) {
   for (const char* name : {"quick", "main_results", "unicycle_car", "ablation_directionality_strategy", "ablation_n", "randomized",
-                           "official_table2"}) {
+                           "official_table2", "official_table2_car_with_trailer", "official_table2_treaded"}) {
     SCOPED_TRACE(name);
     const Manifest m = loadManifest(kDir + "/" + name + ".yaml");
     EXPECT_GT(m.trialCount(), 0u);

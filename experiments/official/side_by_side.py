@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Our rerun of the official BBoE benchmark beside its published numbers.
 
-  side_by_side.py RESULTS_DB [--published FILE] [--out FILE.md]
+  side_by_side.py RESULTS_DB... [--published FILE] [--out FILE.md]
 
-RESULTS_DB is the results.db of `bboe sweep experiments/official_table2.yaml`. The published
+Each RESULTS_DB is the results.db of a `bboe sweep experiments/official_table2*.yaml`. The published
 numbers are experiments/official/published_results.yaml, transcribed from the official
 repository's README and logs (its header names the source). Times are those of the first
 solution over successful trials, as the official logs and tools/summarize_log.py report them,
@@ -20,32 +20,48 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "report"))
 from results_data import load_runs, mean, median  # noqa: E402
 
-COLUMNS = ["unicycle", "easy", "medium", "hard", "very_hard"]
+COLUMNS = ["unicycle", "easy", "medium", "hard", "very_hard", "car_with_trailer", "treaded"]
 COLUMN_TITLES = {"unicycle": "Unicycle (fixed world)", "easy": "Easy tier", "medium": "Medium tier", "hard": "Hard tier",
-                 "very_hard": "Very hard tier"}
+                 "very_hard": "Very hard tier", "car_with_trailer": "Car with trailer", "treaded": "Treaded vehicle"}
+# The unicycle columns run the official "-MC"/"-EB" variants with 40 extension trials; the car
+# and treaded columns its plain RRT and GBRRT with 7 (N_B), and no -EB rows.
+KINODYNAMIC = {"car_with_trailer", "treaded"}
 
-# Our configuration (planner and the parameters that tell rows apart) -> the official row it reruns.
+# (official row on the unicycle columns, on the kinodynamic ones), our planner, the parameters
+# that tell our rows apart ("N_B": the column's extension trials; None: absent).
 ROWS = [
-    ("BBoE", "bboe", {"skip_tried": None}),
-    ("BBoE", "bboe", {"skip_tried": True}),
-    (None, "bboe_table", {}),
-    ("GBRRT-MC", "gbrrt", {"propagations": 40}),
-    (None, "gbrrt", {"propagations": 20}),
-    (None, "gbrrt", {"propagations": 10}),
-    ("GBRRT-EB", "gbrrt_eb", {}),
-    ("RRT-MC", "rrt", {}),
-    ("RRT-EB", "rrt_eb", {}),
-    ("BoE", "boe", {}),
-    (None, "ompl.rrt", {}),
+    (("BBoE", "BBoE"), "bboe", {"skip_tried": None}),
+    (("BBoE", "BBoE"), "bboe", {"skip_tried": True}),
+    ((None, None), "bboe_table", {}),
+    (("GBRRT-MC", "GBRRT"), "gbrrt", {"propagations": "N_B"}),
+    ((None, None), "gbrrt", {"propagations": 20}),
+    ((None, None), "gbrrt", {"propagations": 10}),
+    (("GBRRT-EB", None), "gbrrt_eb", {}),
+    (("RRT-MC", "RRT"), "rrt", {}),
+    (("RRT-EB", None), "rrt_eb", {}),
+    (("BoE", "BoE"), "boe", {}),
+    ((None, None), "ompl.rrt", {}),
 ]
 # Official rows with no counterpart here yet, listed so that the gaps show.
-UNMATCHED_OFFICIAL = ["SST-MC", "SST-EB", "Db-RRT-F", "Db-RRT-C"]
+UNMATCHED_OFFICIAL = ["SST", "SST-MC", "SST-EB", "Db-RRT-F", "Db-RRT-C"]
+
+
+def extension_trials(column):
+    return 7 if column in KINODYNAMIC else 40
+
+
+def official_row(names, column):
+    return names[1] if column in KINODYNAMIC else names[0]
+
+
+def row_params(params, column):
+    return {k: (extension_trials(column) if v == "N_B" else v) for k, v in params.items()}
 
 
 def column_of(experiment):
-    """The official column of one of our scenario labels: "unicycle" or a tier ("very_hard_47131")."""
-    if experiment == "unicycle":
-        return "unicycle"
+    """The official column of one of our scenario labels: a fixed world or a tier ("very_hard_47131")."""
+    if experiment in ("unicycle", "car_with_trailer", "treaded"):
+        return experiment
     tier = experiment.rsplit("_", 1)[0]
     return tier if tier in COLUMNS else None
 
@@ -80,50 +96,55 @@ def ratio(a, b):
     return "-" if a != a or b != b or b == 0 else f"{a / b:.2f}"
 
 
+def cell(theirs):
+    if not theirs:
+        return "-", "-", "-"
+    rate = f"{100.0 * theirs['successes'] / theirs['trials']:.0f} % ({theirs['successes']}/{theirs['trials']})"
+    time = f"{fmt_time(theirs['mean_time_s'])} / {fmt_time(theirs['median_time_s'])}" if theirs["mean_time_s"] is not None else "-"
+    cost = f"{theirs['mean_cost']:.1f}" if theirs["mean_cost"] is not None else "-"
+    return rate, time, cost
+
+
 def build(runs, published):
     by_column = {c: [r for r in runs if column_of(r.experiment) == c] for c in COLUMNS}
     out = []
     out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost "
                "| official: success | official: mean / median time (s) | official: mean cost |")
     out.append("|---|---|---|---|---|---|---|---|---|")
-    ours_by_row = {}
     for column in COLUMNS:
+        if not by_column[column]:
+            continue
         logged = published["from_logs"].get(column, {})
-        for official, planner, params in ROWS:
-            mine = summary([r for r in by_column[column] if matches(r, planner, params)])
+        for names, planner, params in ROWS:
+            mine = summary([r for r in by_column[column] if matches(r, planner, row_params(params, column))])
             if not mine["trials"]:
                 continue
-            ours_by_row[(column, planner, tuple(sorted(params.items(), key=str)))] = mine
-            theirs = logged.get(official) if official else None
-            their_rate = (f"{100.0 * theirs['successes'] / theirs['trials']:.0f} % ({theirs['successes']}/{theirs['trials']})"
-                          if theirs else "-")
-            their_time = (f"{fmt_time(theirs['mean_time_s'])} / {fmt_time(theirs['median_time_s'])}" if theirs and
-                          theirs["mean_time_s"] is not None else "-")
-            their_cost = f"{theirs['mean_cost']:.1f}" if theirs and theirs["mean_cost"] is not None else "-"
+            official = official_row(names, column)
+            rate, time, cost = cell(logged.get(official) if official else None)
             our_cost = "-" if mine["cost"] != mine["cost"] else f"{mine['cost']:.1f}"
-            out.append(f"| {COLUMN_TITLES[column]} | {official or '(ours only)'} | {config_label(planner, params)} | "
+            out.append(f"| {COLUMN_TITLES[column]} | {official or '(ours only)'} | {config_label(planner, row_params(params, column))} | "
                        f"{fmt_rate(mine)} | {fmt_time(mine['mean'])} / {fmt_time(mine['median'])} | {our_cost} | "
-                       f"{their_rate} | {their_time} | {their_cost} |")
+                       f"{rate} | {time} | {cost} |")
         for official in UNMATCHED_OFFICIAL:
-            theirs = logged.get(official)
-            if theirs:
-                out.append(f"| {COLUMN_TITLES[column]} | {official} | not built here | - | - | - | "
-                           f"{100.0 * theirs['successes'] / theirs['trials']:.0f} % ({theirs['successes']}/{theirs['trials']}) | "
-                           f"{fmt_time(theirs['mean_time_s'])} / {fmt_time(theirs['median_time_s'])} | {theirs['mean_cost']:.1f} |")
+            if official in logged:
+                rate, time, cost = cell(logged[official])
+                out.append(f"| {COLUMN_TITLES[column]} | {official} | not built here | - | - | - | {rate} | {time} | {cost} |")
 
     out.append("")
-    out.append("BBoE against GBRRT-MC within each implementation (mean time of the first solution, successful "
-               "trials; below 1: BBoE is faster):")
+    out.append("BBoE against GBRRT within each implementation (mean time of the first solution, successful "
+               "trials; below 1: BBoE is faster; GBRRT-MC with 40 trials on the unicycle columns, GBRRT with 7 on the others):")
     out.append("")
-    out.append("| column | ours: bboe / gbrrt[propagations=40] | ours: bboe[skip_tried] / gbrrt[propagations=40] "
-               "| official: BBoE / GBRRT-MC | BBoE leads in both? |")
+    out.append("| column | ours: bboe / gbrrt | ours: bboe[skip_tried] / gbrrt | official: BBoE / GBRRT | BBoE leads in both? |")
     out.append("|---|---|---|---|---|")
     for column in COLUMNS:
+        if not by_column[column]:
+            continue
         bboe = summary([r for r in by_column[column] if matches(r, "bboe", {"skip_tried": None})])
         tried = summary([r for r in by_column[column] if matches(r, "bboe", {"skip_tried": True})])
-        gbrrt = summary([r for r in by_column[column] if matches(r, "gbrrt", {"propagations": 40})])
+        gbrrt = summary([r for r in by_column[column] if matches(r, "gbrrt", {"propagations": extension_trials(column)})])
         logged = published["from_logs"].get(column, {})
-        theirs = (logged["BBoE"]["mean_time_s"] / logged["GBRRT-MC"]["mean_time_s"]) if "BBoE" in logged and "GBRRT-MC" in logged else float("nan")
+        gbrrt_row = official_row(("GBRRT-MC", "GBRRT"), column)
+        theirs = (logged["BBoE"]["mean_time_s"] / logged[gbrrt_row]["mean_time_s"]) if "BBoE" in logged and gbrrt_row in logged else float("nan")
         ours = bboe["mean"] / gbrrt["mean"] if gbrrt["mean"] == gbrrt["mean"] and gbrrt["mean"] > 0 else float("nan")
         both = "-" if ours != ours or theirs != theirs else ("yes" if ours < 1 and theirs < 1 else "no")
         out.append(f"| {COLUMN_TITLES[column]} | {ratio(bboe['mean'], gbrrt['mean'])} | {ratio(tried['mean'], gbrrt['mean'])} | "
@@ -133,15 +154,15 @@ def build(runs, published):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("db")
+    parser.add_argument("db", nargs="+", help="results.db of official_table2*.yaml sweeps")
     parser.add_argument("--published", default=os.path.join(HERE, "published_results.yaml"))
     parser.add_argument("--out")
     args = parser.parse_args()
-    for path, what in ((args.db, "results database"), (args.published, "published results")):
+    for path, what in [(db, "results database") for db in args.db] + [(args.published, "published results")]:
         if not os.path.isfile(path):
             print(f"{path}: no such {what}", file=sys.stderr)
             return 2
-    runs, _ = load_runs(args.db)
+    runs = [run for db in args.db for run in load_runs(db)[0]]
     with open(args.published) as f:
         published = yaml.safe_load(f)
     text = build(runs, published)

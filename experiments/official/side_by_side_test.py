@@ -53,6 +53,17 @@ class SideBySideTest(unittest.TestCase):
         self.assertIn("| 0.50 |", ratio_row)   # theirs: 0.2 / 0.4
         self.assertTrue(ratio_row.rstrip().endswith("yes |"))
 
+    def test_kinodynamic_columns_compare_with_plain_gbrrt_at_seven_trials(self):
+        published = {"from_logs": {"car_with_trailer": {
+            "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.7, "median_time_s": 0.5, "mean_cost": 41.9},
+            "GBRRT": {"trials": 50, "successes": 50, "mean_time_s": 1.4, "median_time_s": 0.9, "mean_cost": 50.9}}}}
+        runs = [run("car_with_trailer", "bboe", BBOE, True, 0.3), run("car_with_trailer", "gbrrt", {"propagations": 7}, True, 0.1),
+                run("car_with_trailer", "gbrrt", GBRRT40, True, 9.0)]  # 40 trials is not this column's GBRRT
+        text = side_by_side.build(runs, published)
+        self.assertIn("| Car with trailer | GBRRT | gbrrt[propagations=7] |", text)
+        ratio_row = next(line for line in text.splitlines() if line.startswith("| Car with trailer | 3."))
+        self.assertIn("| 0.50 | no |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
+
 
 if __name__ == "__main__":
     unittest.main()

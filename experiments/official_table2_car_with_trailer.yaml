@@ -1,0 +1,26 @@
+# The car with trailer column of the official BBoE benchmark's Table II (RA-L 2026,
+# github.com/brsrikrishna/bidirectional_bundle_of_edges_BBoE, MIT, commit 9dfbbbc): its world
+# (trial_scripts/compare_car_with_trailer.py), 50 trials, 5 s, our planners configured as that script configures
+# theirs. Its parameters differ from the unicycle's, so it is a manifest of its own beside
+# official_table2.yaml; paper/official_benchmark/ puts all columns side by side.
+#
+# BBoE: theta 0.1 over the scaled kinodynamic components (the model's near_scales), N = 5,
+# k_bias = 0.85, delta_hr = 10, gamma = 8, k_exploit = 0.7; GBRRT and RRT: 7 random controls and
+# durations per expansion (N_B); RRT goal bias 0.05; BoE goal bias 0.05. Every bundle planner
+# uses the model's default bundle, 50 000 random edges (the official fixed half of 100 000).
+# Not reproduced: the official delta_reach (treaded: 1.0), which leaves reverse nodes already
+# reached by the forward tree out of exploitation; the official SST and dB-RRT planners.
+name: official_table2_car_with_trailer
+scenarios:
+  - scenarios/official/car_with_trailer.yaml
+planners:
+  - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
+  - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7, skip_tried: true, pop_once: true}}
+  - {name: gbrrt, params: {propagations: 7, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
+  - {name: gbrrt_eb, params: {propagations: 7, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
+  - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}
+  - {name: boe, params: {goal_bias: 0.05, theta: 0.1}}
+  - {name: ompl.rrt}
+trials: 50
+time_limit_s: 5
+seed: 1

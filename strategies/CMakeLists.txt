@@ -12,6 +12,7 @@ add_library(bboe_strategies STATIC
   search/unidirectional_search.cc
   search/bidirectional_search.cc
   search/rrt_star_search.cc
+  search/sst_search.cc
   bundle_extender.cc
   monte_carlo_extender.cc
   checked_motion.cc
@@ -42,4 +43,8 @@ bboe_add_gtest(bboe_bidirectional_search_test
 
 bboe_add_gtest(bboe_rrt_star_test
   SOURCES search/rrt_star_search_test.cc
+  LIBS bboe_strategies bboe_validation)
+
+bboe_add_gtest(bboe_sst_test
+  SOURCES search/sst_search_test.cc
   LIBS bboe_strategies bboe_validation)

@@ -46,7 +46,8 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
                          ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20),
                                            std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10),
-                                           std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10)),
+                                           std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10), std::make_tuple("sst", 10),
+                                           std::make_tuple("sst_eb", 10)),
                          [](const auto& info) { return std::get<0>(info.param); });
 
 #ifdef BBOE_HAVE_OMPL
@@ -70,7 +71,7 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
       loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
-  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb"}) {
+  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
@@ -95,7 +96,7 @@ TEST(BundleDrawnMonteCarlo, EverySegmentIsABundleEdgesControlAndDuration) {
   for (const std::string scenario_file : {"easy.yaml", "unicycle.yaml"}) {
     const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + scenario_file, builtinSystems());
     const EdgeBundle& bundle = defaultBundle(*scenario.system);
-    for (const std::string name : {"rrt_eb", "gbrrt_eb"}) {
+    for (const std::string name : {"rrt_eb", "gbrrt_eb", "sst_eb"}) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
       problem.scenario = &scenario;

@@ -4,6 +4,7 @@
 #include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
 #include "strategies/search/rrt_star_search.h"
+#include "strategies/search/sst_search.h"
 #include "strategies/search/tree_search.h"
 #ifdef BBOE_HAVE_OMPL
 #include "strategies/ompl/ompl_planners.h"
@@ -49,6 +50,10 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
 #ifdef BBOE_HAVE_OMPL
   registerOmplPlanners(r);
 #endif
+  r.add({"sst", "SST (Li, Littlefield & Bekris 2016) with Monte-Carlo propagation, first solution (the official SST / SST-MC)",
+         [] { return makeSstSearch("sst", makeMonteCarloExtenderFactory()); }});
+  r.add({"sst_eb", "SST whose propagations take (control, duration) from random near bundle edges (the official SST-EB)",
+         [] { return makeSstSearch("sst_eb", makeMonteCarloExtenderFactory(ControlSource::kBundle)); }});
   r.add({"rrt_star", "kinodynamic RRT* over goal-biased Monte-Carlo RRT: choose-parent and rewire by propagations that end within connect_tolerance", [] { return makeRrtStarSearch("rrt_star", makeMonteCarloExtenderFactory()); }});
 }
 

@@ -69,6 +69,9 @@ planners:
   - {name: gbrrt_eb, params: {propagations: 40, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: rrt, params: {propagations: 40, goal_bias: 0.05}}
   - {name: rrt_eb, params: {propagations: 40, goal_bias: 0.05}}
+  # SST: best-near radius 5 m (the scripts' best_near_radius), witness radius 0.5 m (its default).
+  - {name: sst, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
+  - {name: sst_eb, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.
   - {name: ompl.rrt}

@@ -9,7 +9,7 @@
 # durations per expansion (N_B); RRT goal bias 0.05; BoE goal bias 0.05. Every bundle planner
 # uses the model's default bundle, 50 000 random edges (the official fixed half of 100 000).
 # Not reproduced: the official delta_reach (treaded: 1.0), which leaves reverse nodes already
-# reached by the forward tree out of exploitation; the official SST and dB-RRT planners.
+# reached by the forward tree out of exploitation; the official dB-RRT planners.
 name: official_table2_treaded
 scenarios:
   - scenarios/official/treaded.yaml
@@ -19,6 +19,7 @@ planners:
   - {name: gbrrt, params: {propagations: 7, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
   - {name: gbrrt_eb, params: {propagations: 7, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
   - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}
+  - {name: sst, params: {propagations: 7, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1}}
   - {name: ompl.rrt}
 trials: 50

@@ -39,11 +39,13 @@ ROWS = [
     (("GBRRT-EB", None), "gbrrt_eb", {}),
     (("RRT-MC", "RRT"), "rrt", {}),
     (("RRT-EB", None), "rrt_eb", {}),
+    (("SST-MC", "SST"), "sst", {}),
+    (("SST-EB", None), "sst_eb", {}),
     (("BoE", "BoE"), "boe", {}),
     ((None, None), "ompl.rrt", {}),
 ]
 # Official rows with no counterpart here yet, listed so that the gaps show.
-UNMATCHED_OFFICIAL = ["SST", "SST-MC", "SST-EB", "Db-RRT-F", "Db-RRT-C"]
+UNMATCHED_OFFICIAL = ["Db-RRT-F", "Db-RRT-C"]
 
 
 def extension_trials(column):

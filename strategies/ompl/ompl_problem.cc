@@ -77,14 +77,15 @@ class CountingControlSampler : public oc::RealVectorControlUniformSampler {
 };
 
 // Sampleable, so that the planners' goal bias has something to sample: (x, y) uniform in the
-// tolerance disc, yaw within its tolerance (or free), other components uniform in bounds.
+// tolerance disc, yaw within its tolerance (or free), other components uniform in bounds (the
+// goal's own for a ball in the system's distance).
 class ScenarioGoal : public ob::GoalSampleableRegion {
  public:
   ScenarioGoal(const ob::SpaceInformationPtr& si, const bboe::GoalRegion& goal)
       : ob::GoalSampleableRegion(si), goal_(goal), sampler_(si->allocStateSampler()) {}
 
   double distanceGoal(const ob::State* state) const override {
-    return System::positionDistance(fromOmpl(*si_->getStateSpace(), state), goal_.goal) - goal_.position_tolerance;
+    return System::positionDistance(fromOmpl(*si_->getStateSpace(), state), goal_.goal) - goal_.positionRadius();
   }
 
   bool isSatisfied(const ob::State* state) const override {
@@ -100,12 +101,16 @@ class ScenarioGoal : public ob::GoalSampleableRegion {
     sampler_->sampleUniform(state);
     const ob::StateSpace& space = *si_->getStateSpace();
     State x = fromOmpl(space, state);
-    const double radius = goal_.position_tolerance * std::sqrt(rng_.uniform01());
+    const double radius = goal_.positionRadius() * std::sqrt(rng_.uniform01());
     const double direction = rng_.uniformReal(-std::numbers::pi, std::numbers::pi);
     x[0] = goal_.goal[0] + radius * std::cos(direction);
     x[1] = goal_.goal[1] + radius * std::sin(direction);
     if (goal_.yaw_tolerance >= 0.0)
       x[2] = wrapAngle(goal_.goal[2] + rng_.uniformReal(-goal_.yaw_tolerance, goal_.yaw_tolerance));
+    // A ball in the system's distance also holds the goal's other components (its speeds).
+    if (goal_.distance_metric) {
+      for (Eigen::Index i = 3; i < x.size(); ++i) x[i] = goal_.goal[i];  // after (x, y, yaw)
+    }
     toOmpl(space, x, state);
   }
 

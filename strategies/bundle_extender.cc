@@ -27,7 +27,8 @@ SelectionOptions selectionOptionsOf(const BundleExtenderOptions& o) {
 RankTables rankTablesFor(const BundleRoles& roles, const BundleExtenderOptions& options, const BundleQuery& query) {
   const SelectionOptions selection = selectionOptionsOf(options);
   bool wanted = false;
-  for (const std::string* role : {&roles.explore, &roles.exploit, &roles.exploit_alternative, &roles.random}) {
+  for (const std::string* role : {&roles.explore, &roles.exploit, &roles.exploit_alternative, &roles.random, &roles.reverse}) {
+    if (role->empty()) continue;
     wanted = wanted || makeEdgeSelection(*role, selection)->wantsRankTable();
   }
   if (!wanted || !RankTable::supports(query.bundle())) return {};
@@ -98,6 +99,7 @@ class BundleExtender final : public Extender {
     exploit_ = makeEdgeSelection(roles.exploit, selection);
     exploit_alternative_ = makeEdgeSelection(roles.exploit_alternative, selection);
     random_ = makeEdgeSelection(roles.random, selection);
+    if (!roles.reverse.empty()) reverse_ = makeEdgeSelection(roles.reverse, selection);
   }
 
   std::optional<Expansion> extend(const State& node, int node_index, const State& target, TreeDirection direction,
@@ -108,6 +110,7 @@ class BundleExtender final : public Extender {
     } else if (role == ExtendRole::kRandom) {
       selection = random_.get();
     }
+    if (direction == TreeDirection::kBackward && reverse_) selection = reverse_.get();
     const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
     std::vector<std::uint32_t>* tried = options_.skip_tried && node_index >= 0 ? &triedFrom(direction, node_index) : nullptr;
     {
@@ -172,7 +175,7 @@ class BundleExtender final : public Extender {
   EdgePropagator propagator_;
   BundleQueryWorkspace ws_;
   ValidityWorkspace validity_ws_;
-  std::unique_ptr<EdgeSelection> explore_, exploit_, exploit_alternative_, random_;
+  std::unique_ptr<EdgeSelection> explore_, exploit_, exploit_alternative_, random_, reverse_;
 };
 
 class BundleExtenderFactory final : public ExtenderFactory {

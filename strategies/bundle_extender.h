@@ -16,6 +16,7 @@ struct BundleRoles {
   std::string exploit;              // line 23, with probability k_bias
   std::string exploit_alternative;  // line 23, with probability 1 - k_bias
   std::string random;               // lines 29-31 (Alg. 3)
+  std::string reverse = "";         // every reverse-tree expansion, when set (else by role as forward)
 };
 
 struct BundleExtenderOptions {

@@ -44,7 +44,7 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
 
 // The issues ask bboe and bboe_uni for seeds 1..20, every baseline and OMPL peer for 1..10.
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
-                         ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20),
+                         ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20), std::make_tuple("bboe_official", 20),
                                            std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10),
                                            std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10), std::make_tuple("sst", 10),
                                            std::make_tuple("sst_eb", 10)),
@@ -71,7 +71,7 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
       loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
-  for (const std::string name : {"bboe", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb"}) {
+  for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
@@ -115,6 +115,27 @@ TEST(BundleDrawnMonteCarlo, EverySegmentIsABundleEdgesControlAndDuration) {
       }
     }
   }
+}
+
+// bboe_official's reverse tree keeps the closest of M random edges instead of ranking them, and
+// its forward tree marks every tried edge; bboe ranks in both trees.
+TEST(BboeOfficial, ReverseTreeDrawsInsteadOfRankingAndTriedEdgesAreMarked) {
+  std::unique_ptr<Planner> official = builtinPlanners().make("bboe_official");
+  EXPECT_EQ(official->params().values()["skip_tried"], true);
+  EXPECT_EQ(official->params().values()["pop_once"], true);
+  EXPECT_EQ(builtinPlanners().make("bboe")->params().values()["skip_tried"], false);
+  std::uint64_t official_reverse_ranked = 0, official_forward_ranked = 0, bboe_reverse_ranked = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const PlanResult o = plan("bboe_official", seed, Termination(600.0, kIterationBudget));
+    const PlanResult b = plan("bboe", seed, Termination(600.0, kIterationBudget));
+    ASSERT_TRUE(o.solution.solved && b.solution.solved);
+    official_reverse_ranked += o.statistics.rank0_tries_by_role[3];
+    official_forward_ranked += o.statistics.rank0_tries_by_role[0] + o.statistics.rank0_tries_by_role[1];
+    bboe_reverse_ranked += b.statistics.rank0_tries_by_role[3];
+  }
+  EXPECT_EQ(official_reverse_ranked, 0u);
+  EXPECT_GT(official_forward_ranked, 0u);
+  EXPECT_GT(bboe_reverse_ranked, 0u);
 }
 
 TEST(Planners, SameSeedSameAnswer) {

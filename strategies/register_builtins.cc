@@ -13,9 +13,13 @@
 namespace bboe {
 namespace {
 
-PlannerEntry bundlePlanner(std::string name, std::string directionality, BundleRoles roles, std::string summary) {
-  return {name, std::move(summary), [name, directionality, roles] {
-            return bboe::directionality(directionality).make(name, makeBundleExtenderFactory(roles));
+// `defaults` replace declared defaults: a planner that is another's choices, not its code.
+PlannerEntry bundlePlanner(std::string name, std::string directionality, BundleRoles roles, std::string summary,
+                           std::vector<std::pair<std::string, std::string>> defaults = {}) {
+  return {name, std::move(summary), [name, directionality, roles, defaults] {
+            std::unique_ptr<Planner> planner = bboe::directionality(directionality).make(name, makeBundleExtenderFactory(roles));
+            for (const auto& [key, value] : defaults) planner->params().set(key, value, "the planner's defaults");
+            return planner;
           }};
 }
 
@@ -33,6 +37,11 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   const BundleRoles no_strategy{.explore = "best_of_k", .exploit = "best_of_k", .exploit_alternative = "best_of_k", .random = "random_single"};
   const BundleRoles boe{.explore = "full_boe", .exploit = "full_boe", .exploit_alternative = "full_boe", .random = "full_boe"};
   r.add(bundlePlanner("bboe", "bidirectional", bboe_roles, "BBoE (paper Alg. 1-3): bidirectional, beta_biased, and beta_random with probability 1 - k_bias when exploiting"));
+  BundleRoles official_roles = bboe_roles;
+  official_roles.reverse = "best_of_m";
+  r.add(bundlePlanner("bboe_official", "bidirectional", official_roles,
+                      "BBoE as the authors' code runs it: tried-edge marks, single pops, and a reverse tree that keeps the closest of M random untried edges",
+                      {{"skip_tried", "true"}, {"pop_once", "true"}}));
   r.add(bundlePlanner("bboe_directed", "bidirectional", {.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "biased_skip_n"},
                       "beyond the paper: BBoE whose random forward expansions (Alg. 1 lines 29-31) use beta_biased toward the sample instead of Alg. 3"));
   r.add(bundlePlanner("bboe_table", "bidirectional", {.explore = "rank_table_skip_n", .exploit = "rank_table_skip_n", .exploit_alternative = "random", .random = "random_single"},

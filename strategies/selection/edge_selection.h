@@ -37,6 +37,7 @@ struct EdgeSelectionEntry {
 EdgeSelectionEntry biasedSkipNEntry();
 EdgeSelectionEntry randomEdgesEntry();
 EdgeSelectionEntry bestOfKEntry();
+EdgeSelectionEntry bestOfMEntry();
 EdgeSelectionEntry fullBoeEntry();
 EdgeSelectionEntry randomSingleEntry();
 EdgeSelectionEntry rankTableSkipNEntry();

@@ -8,6 +8,7 @@ const std::vector<EdgeSelectionEntry>& edgeSelections() {
       biasedSkipNEntry(),
       randomEdgesEntry(),
       bestOfKEntry(),
+      bestOfMEntry(),
       fullBoeEntry(),
       randomSingleEntry(),
       rankTableSkipNEntry(),

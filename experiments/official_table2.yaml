@@ -62,8 +62,8 @@ scenarios:
   - scenarios/official/tiers/very_hard_90499.yaml
 planners:
   - {name: bboe, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  # The authors' code marks every tried edge and pops a forward node once (issue 10's switches).
-  - {name: bboe, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8, skip_tried: true, pop_once: true}}
+  # The authors' choices beside the paper's (tried-edge marks, single pops, their reverse tree).
+  - {name: bboe_official, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: bboe_table, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: gbrrt, params: {propagations: [10, 20, 40], delta_hr: 7, gamma: 14, p_exploit: 0.8}}
   - {name: gbrrt_eb, params: {propagations: 40, delta_hr: 7, gamma: 14, p_exploit: 0.8}}

@@ -15,7 +15,8 @@ scenarios:
   - scenarios/official/car_with_trailer.yaml
 planners:
   - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
-  - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7, skip_tried: true, pop_once: true}}
+  # The authors' choices beside the paper's (tried-edge marks, single pops, their reverse tree).
+  - {name: bboe_official, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
   - {name: gbrrt, params: {propagations: 7, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
   - {name: gbrrt_eb, params: {propagations: 7, theta: 0.1, delta_hr: 10, gamma: 8, p_exploit: 0.7}}
   - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}

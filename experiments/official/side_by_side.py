@@ -30,8 +30,8 @@ KINODYNAMIC = {"car_with_trailer", "treaded"}
 # (official row on the unicycle columns, on the kinodynamic ones), our planner, the parameters
 # that tell our rows apart ("N_B": the column's extension trials; None: absent).
 ROWS = [
-    (("BBoE", "BBoE"), "bboe", {"skip_tried": None}),
-    (("BBoE", "BBoE"), "bboe", {"skip_tried": True}),
+    (("BBoE", "BBoE"), "bboe", {}),
+    (("BBoE", "BBoE"), "bboe_official", {}),
     ((None, None), "bboe_table", {}),
     (("GBRRT-MC", "GBRRT"), "gbrrt", {"propagations": "N_B"}),
     ((None, None), "gbrrt", {"propagations": 20}),
@@ -136,13 +136,13 @@ def build(runs, published):
     out.append("BBoE against GBRRT within each implementation (mean time of the first solution, successful "
                "trials; below 1: BBoE is faster; GBRRT-MC with 40 trials on the unicycle columns, GBRRT with 7 on the others):")
     out.append("")
-    out.append("| column | ours: bboe / gbrrt | ours: bboe[skip_tried] / gbrrt | official: BBoE / GBRRT | BBoE leads in both? |")
+    out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | BBoE leads in both? |")
     out.append("|---|---|---|---|---|")
     for column in COLUMNS:
         if not by_column[column]:
             continue
-        bboe = summary([r for r in by_column[column] if matches(r, "bboe", {"skip_tried": None})])
-        tried = summary([r for r in by_column[column] if matches(r, "bboe", {"skip_tried": True})])
+        bboe = summary([r for r in by_column[column] if matches(r, "bboe", {})])
+        tried = summary([r for r in by_column[column] if matches(r, "bboe_official", {})])
         gbrrt = summary([r for r in by_column[column] if matches(r, "gbrrt", {"propagations": extension_trials(column)})])
         logged = published["from_logs"].get(column, {})
         gbrrt_row = official_row(("GBRRT-MC", "GBRRT"), column)

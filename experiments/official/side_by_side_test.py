@@ -33,10 +33,10 @@ class SideBySideTest(unittest.TestCase):
 
     def test_rows_tell_configurations_apart(self):
         plain = run("hard_1", "bboe", BBOE, True, 0.1)
-        tried = run("hard_1", "bboe", dict(BBOE, skip_tried=True), True, 0.1)
-        self.assertTrue(side_by_side.matches(plain, "bboe", {"skip_tried": None}))
-        self.assertFalse(side_by_side.matches(tried, "bboe", {"skip_tried": None}))
-        self.assertTrue(side_by_side.matches(tried, "bboe", {"skip_tried": True}))
+        official = run("hard_1", "bboe_official", BBOE, True, 0.1)
+        self.assertTrue(side_by_side.matches(plain, "bboe", {}))
+        self.assertFalse(side_by_side.matches(official, "bboe", {}))
+        self.assertTrue(side_by_side.matches(official, "bboe_official", {}))
         self.assertFalse(side_by_side.matches(run("hard_1", "gbrrt", {"propagations": 10}, True, 1), "gbrrt", GBRRT40))
 
     def test_table_counts_failures_in_success_only_and_gives_both_ratios(self):

@@ -47,7 +47,7 @@ INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
                          ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20), std::make_tuple("bboe_official", 20),
                                            std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10),
                                            std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10), std::make_tuple("sst", 10),
-                                           std::make_tuple("sst_eb", 10)),
+                                           std::make_tuple("sst_eb", 10), std::make_tuple("db_rrt", 10)),
                          [](const auto& info) { return std::get<0>(info.param); });
 
 #ifdef BBOE_HAVE_OMPL
@@ -71,7 +71,7 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
       loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
-  for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb"}) {
+  for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb", "db_rrt"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
@@ -136,6 +136,26 @@ TEST(BboeOfficial, ReverseTreeDrawsInsteadOfRankingAndTriedEdgesAreMarked) {
   EXPECT_EQ(official_reverse_ranked, 0u);
   EXPECT_GT(official_forward_ranked, 0u);
   EXPECT_GT(bboe_reverse_ranked, 0u);
+}
+
+// Db-RRT's spacing rule: new states closer than min_spacing to a node are dropped, so the
+// tree holds fewer nodes per iteration; every solution still validates.
+TEST(DbRrt, MinSpacingThinsTheTree) {
+  double spaced = 0.0, dense = 0.0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (const bool with_spacing : {true, false}) {
+      std::unique_ptr<Planner> planner = builtinPlanners().make("db_rrt");
+      planner->params().set("min_spacing", with_spacing ? "0.5" : "0");
+      PlanningProblem problem;
+      problem.scenario = &easy();
+      problem.seed = seed;
+      const PlanResult r = planner->solve(problem, Termination(600.0, kIterationBudget));
+      ASSERT_TRUE(r.solution.solved) << seed;
+      EXPECT_TRUE(validateSolution(easy(), r.solution).valid) << seed;
+      (with_spacing ? spaced : dense) += static_cast<double>(r.statistics.forward_tree_size) / r.statistics.iterations;
+    }
+  }
+  EXPECT_LT(spaced, 0.8 * dense);
 }
 
 TEST(Planners, SameSeedSameAnswer) {

@@ -47,6 +47,13 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add(bundlePlanner("bboe_table", "bidirectional", {.explore = "rank_table_skip_n", .exploit = "rank_table_skip_n", .exploit_alternative = "random", .random = "random_single"},
                       "beyond the paper: BBoE with beta_biased looked up in rank tables built at setup (pose-only systems; exact ranking elsewhere)"));
   r.add(bundlePlanner("bboe_uni", "unidirectional", bboe_roles, "ablation: BBoE's strategy on one goal-biased forward tree"));
+  // Db-RRT's search (Ortiz-Haro et al. 2024, without its trajectory optimisation), as the official
+  // BBoE benchmark runs it: toward the goal, every untried edge in order of end distance (Alg. 3);
+  // toward a sample, every untried edge in random order (Alg. 4); the first valid one is kept.
+  r.add(bundlePlanner("db_rrt", "unidirectional",
+                      {.explore = "random", .exploit = "biased_skip_n", .exploit_alternative = "biased_skip_n", .random = "random"},
+                      "Db-RRT's search (the official Db-RRT-F): focused and randomized expansion over untried edges, min_spacing between nodes",
+                      {{"N", "1"}, {"skip_tried", "true"}, {"min_spacing", "0.2"}}));
   r.add(bundlePlanner("boe", "unidirectional", boe, "BoE: one goal-biased forward tree, every near edge propagated"));
   r.add(bundlePlanner("bboe_no_strategy", "bidirectional", no_strategy, "ablation: bidirectional, best of K = 100 random near edges"));
   r.add(bundlePlanner("bboe_uni_no_strategy", "unidirectional", no_strategy, "ablation: unidirectional, best of K = 100 random near edges"));

@@ -1,5 +1,7 @@
 // A goal-biased forward tree: with probability goal_bias it extends the nearest node toward
-// the goal (an exploitation expansion), otherwise toward a uniform random state.
+// the goal (an exploitation expansion), otherwise toward a uniform random state. With
+// min_spacing > 0 (Db-RRT's delta, Alg. 2 line 14) a new state that is not in the goal region
+// joins the tree only when no node lies within min_spacing of it.
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
 
@@ -11,6 +13,8 @@ class UnidirectionalSearch final : public TreeSearch {
   UnidirectionalSearch(std::string name, std::unique_ptr<ExtenderFactory> extender)
       : TreeSearch(std::move(name), std::move(extender)) {
     params_.declare("goal_bias", &goal_bias_, 0.0, 1.0, "probability of extending toward the goal (OMPL's default 0.05)");
+    params_.declare("min_spacing", &min_spacing_, 0.0, 1e6,
+                    "a new state joins the tree only farther than this (System::distance) from every node; 0: always");
   }
 
  private:
@@ -28,8 +32,13 @@ class UnidirectionalSearch final : public TreeSearch {
       const auto e = run.extender.extend(forward.node(parent).state, parent, target, TreeDirection::kForward,
                                          toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore, run.rng, run.stats);
       if (!e) continue;
+      const bool reaches_goal = run.scenario.goal.contains(e->new_state);
+      if (!reaches_goal && min_spacing_ > 0.0 &&
+          run.system.distance(forward.node(forward.nearest(e->new_state)).state, e->new_state) <= min_spacing_) {
+        continue;
+      }
       const int added = forward.add(parent, *e);
-      if (run.scenario.goal.contains(forward.node(added).state)) {
+      if (reaches_goal) {
         finish(run, forward, added);
         break;
       }
@@ -39,6 +48,7 @@ class UnidirectionalSearch final : public TreeSearch {
   }
 
   double goal_bias_ = 0.05;
+  double min_spacing_ = 0.0;
 };
 
 }  // namespace

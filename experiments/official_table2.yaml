@@ -16,7 +16,8 @@
 # its effect) with the same delta_hr, gamma and k_exploit; RRT-MC 40 trials, goal bias 0.05;
 # BoE goal bias 0.05. The -EB variants take (control, duration) from random bundle edges. The
 # official iteration caps (10 000 per tier trial, 100 000 for BoE and on the fixed world) bind
-# only for its dB-RRT planners, which are not built here.
+# only for its Db-RRT planners; db_rrt runs under the 5 s budget alone (Db-RRT-C is not built:
+# its trees connect with an unrepaired seam, which no validated path can have).
 name: official_table2
 scenarios:
   - {path: scenarios/official/unicycle.yaml, trials: 50}
@@ -73,6 +74,8 @@ planners:
   - {name: sst, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: sst_eb, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05}}
+  # Db-RRT-F: delta_disc 1.0 m, the minimum spacing between nodes.
+  - {name: db_rrt, params: {goal_bias: 0.05, min_spacing: 1.0}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.
   - {name: ompl.rrt}
 trials: 5

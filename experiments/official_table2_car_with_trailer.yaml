@@ -9,7 +9,8 @@
 # durations per expansion (N_B); RRT goal bias 0.05; BoE goal bias 0.05. Every bundle planner
 # uses the model's default bundle, 50 000 random edges (the official fixed half of 100 000).
 # Not reproduced: the official delta_reach (treaded: 1.0), which leaves reverse nodes already
-# reached by the forward tree out of exploitation; the official dB-RRT planners.
+# reached by the forward tree out of exploitation; Db-RRT-C (its trees connect with an unrepaired
+# seam, which no validated path can have).
 name: official_table2_car_with_trailer
 scenarios:
   - scenarios/official/car_with_trailer.yaml
@@ -22,6 +23,7 @@ planners:
   - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}
   - {name: sst, params: {propagations: 7, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1}}
+  - {name: db_rrt, params: {goal_bias: 0.05, theta: 0.1, min_spacing: 0.4}}
   - {name: ompl.rrt}
 trials: 50
 time_limit_s: 5

@@ -42,10 +42,11 @@ ROWS = [
     (("SST-MC", "SST"), "sst", {}),
     (("SST-EB", None), "sst_eb", {}),
     (("BoE", "BoE"), "boe", {}),
+    (("Db-RRT-F", "Db-RRT-F"), "db_rrt", {}),
     ((None, None), "ompl.rrt", {}),
 ]
 # Official rows with no counterpart here yet, listed so that the gaps show.
-UNMATCHED_OFFICIAL = ["Db-RRT-F", "Db-RRT-C"]
+UNMATCHED_OFFICIAL = ["Db-RRT-C"]
 
 
 def extension_trials(column):

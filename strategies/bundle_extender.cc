@@ -132,6 +132,20 @@ class BundleExtender final : public Extender {
     return expansion;
   }
 
+  bool expandsFully() const override { return true; }
+  void extendAll(const State& node, TreeDirection direction, PlannerStatistics& stats, std::vector<Expansion>& out) override {
+    out.clear();
+    const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
+    {
+      PhaseTimer t(stats.phases.selection_s);
+      query_.beginRanking(node, node, options_.theta, edge_direction, ws_);
+    }
+    const std::size_t count = query_.candidateCount(ws_);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (auto e = tryEdge(query_.at(i, ws_).edge, node, direction, stats)) out.push_back(std::move(*e));
+    }
+  }
+
  private:
   std::optional<Expansion> tryEdge(std::uint32_t edge, const State& node, TreeDirection direction, PlannerStatistics& stats) {
     ++stats.propagation_attempts;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "framework/core/random.h"
 #include "framework/planning/param_set.h"
@@ -30,6 +31,11 @@ class Extender {
   // extenders that remember per node what they tried key it so.
   virtual std::optional<Expansion> extend(const State& node, int node_index, const State& target, TreeDirection direction,
                                           ExtendRole role, Rng& rng, PlannerStatistics& stats) = 0;
+  // Every valid motion from `node` (a full expansion, as BoE's best-first search makes), in
+  // edge order, into `out`. Only extenders with a finite set of motions offer it.
+  virtual bool expandsFully() const { return false; }
+  virtual void extendAll(const State& /*node*/, TreeDirection /*direction*/, PlannerStatistics& /*stats*/,
+                         std::vector<Expansion>& /*out*/) {}
 };
 
 // Owns the extender's declared options; makes one extender per solve.

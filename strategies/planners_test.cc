@@ -1,6 +1,7 @@
 // The named planners on the shipped `easy` scenario: success (never time) and validation.
 #include <gtest/gtest.h>
 
+#include "framework/bundle/bundle_generator.h"
 #include "framework/bundle/default_bundle.h"
 #include "framework/core/random.h"
 #include "framework/planning/planner_registry.h"
@@ -71,7 +72,7 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
       loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
-  for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "gbrrt_eb", "rrt_eb", "sst", "sst_eb", "db_rrt"}) {
+  for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "boe_official", "gbrrt_eb", "rrt_eb", "sst", "sst_eb", "db_rrt"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       std::unique_ptr<Planner> planner = builtinPlanners().make(name);
       PlanningProblem problem;
@@ -156,6 +157,26 @@ TEST(DbRrt, MinSpacingThinsTheTree) {
     }
   }
   EXPECT_LT(spaced, 0.8 * dense);
+}
+
+// The official BoE is a best-first search over full expansions: on the shipped easy scenario
+// (with a 300-edge bundle, since every expansion propagates the whole bundle) it solves every
+// seed, and its paths are shorter than RRT's, as the official logs' BoE costs are the lowest.
+TEST(BoeOfficial, BestFirstSolvesEasyWithShorterPathsThanRrt) {
+  const EdgeBundle bundle = generateBundle(*easy().system, {300, 5});
+  double best_first = 0.0, rrt = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    PlanningProblem problem;
+    problem.scenario = &easy();
+    problem.seed = seed;
+    problem.bundle = &bundle;
+    const PlanResult b = builtinPlanners().make("boe_official")->solve(problem, Termination(600.0, kIterationBudget));
+    ASSERT_TRUE(b.solution.solved) << "seed " << seed;
+    EXPECT_TRUE(validateSolution(easy(), b.solution).valid) << "seed " << seed;
+    best_first += b.solution.cost;
+    rrt += plan("rrt", seed, Termination(600.0, kIterationBudget)).solution.cost;
+  }
+  EXPECT_LT(best_first, 0.95 * rrt);
 }
 
 TEST(Planners, SameSeedSameAnswer) {

@@ -3,6 +3,7 @@
 #include "framework/planning/planner_registry.h"
 #include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
+#include "strategies/search/best_first_search.h"
 #include "strategies/search/rrt_star_search.h"
 #include "strategies/search/sst_search.h"
 #include "strategies/search/tree_search.h"
@@ -66,6 +67,8 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
 #ifdef BBOE_HAVE_OMPL
   registerOmplPlanners(r);
 #endif
+  r.add({"boe_official", "BoE as the official benchmark runs it: best-first on g + h over full bundle expansions, witness dominance, first solution",
+         [boe] { return makeBestFirstSearch("boe_official", makeBundleExtenderFactory(boe)); }});
   r.add({"sst", "SST (Li, Littlefield & Bekris 2016) with Monte-Carlo propagation, first solution (the official SST / SST-MC)",
          [] { return makeSstSearch("sst", makeMonteCarloExtenderFactory()); }});
   r.add({"sst_eb", "SST whose propagations take (control, duration) from random near bundle edges (the official SST-EB)",

@@ -74,6 +74,8 @@ planners:
   - {name: sst, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: sst_eb, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05}}
+  # The official BoE (best-first): witness radius 0.5 m on the tiers, 2.0 m on the fixed world.
+  - {name: boe_official, params: {goal_select: 0.05, witness_radius: [0.5, 2.0]}}
   # Db-RRT-F: delta_disc 1.0 m, the minimum spacing between nodes.
   - {name: db_rrt, params: {goal_bias: 0.05, min_spacing: 1.0}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.

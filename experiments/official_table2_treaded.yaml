@@ -23,6 +23,7 @@ planners:
   - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}
   - {name: sst, params: {propagations: 7, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1}}
+  - {name: boe_official, params: {goal_select: 0.05, witness_radius: 1.0, theta: 0.1}}
   - {name: db_rrt, params: {goal_bias: 0.05, theta: 0.1, min_spacing: 0.5}}
   - {name: ompl.rrt}
 trials: 50

@@ -41,7 +41,8 @@ ROWS = [
     (("RRT-EB", None), "rrt_eb", {}),
     (("SST-MC", "SST"), "sst", {}),
     (("SST-EB", None), "sst_eb", {}),
-    (("BoE", "BoE"), "boe", {}),
+    ((None, None), "boe", {}),
+    (("BoE", "BoE"), "boe_official", {"witness_radius": "W"}),
     (("Db-RRT-F", "Db-RRT-F"), "db_rrt", {}),
     ((None, None), "ompl.rrt", {}),
 ]
@@ -57,8 +58,14 @@ def official_row(names, column):
     return names[1] if column in KINODYNAMIC else names[0]
 
 
+def witness_radius(column):
+    """The official BoE's min_spacing: 2.0 m on the fixed unicycle world, 0.5 m on the tiers, 1.0 elsewhere."""
+    return 1.0 if column in KINODYNAMIC else 2.0 if column == "unicycle" else 0.5
+
+
 def row_params(params, column):
-    return {k: (extension_trials(column) if v == "N_B" else v) for k, v in params.items()}
+    symbols = {"N_B": extension_trials(column), "W": witness_radius(column)}
+    return {k: symbols.get(v, v) if isinstance(v, str) else v for k, v in params.items()}
 
 
 def column_of(experiment):

@@ -25,6 +25,7 @@ struct GenerateArguments {
   bool edges_given = false;
   std::uint64_t seed = 1;
   std::vector<std::string> control_grid;  // "name=v1,v2,...", one per control, in order
+  std::vector<int> duration_steps;        // {min, max}, or empty: the model's
   std::string out;
 };
 
@@ -62,6 +63,10 @@ int runGenerate(const GenerateArguments& args, const CliContext& ctx) {
                                                    ? ctx.systems->makeDefault(args.system)
                                                    : ctx.systems->makeFromModelFile(args.system, args.model);
   BundleGenerationOptions options{args.edges, args.seed, {}};
+  if (!args.duration_steps.empty()) {
+    options.min_steps = args.duration_steps[0];
+    options.max_steps = args.duration_steps[1];
+  }
   for (std::size_t c = 0; c < args.control_grid.size(); ++c) {
     options.control_grid.push_back(parseGridValues(args.control_grid[c], c, *system));
   }
@@ -160,6 +165,9 @@ void addBundleCommands(CLI::App& app, CliContext& ctx) {
                   "A maneuver library instead of sampled controls: NAME=V1,V2,... per control, in order "
                   "(repeat the option); edge i applies combination i mod their count")
       ->take_all();
+  gen->add_option("--duration-steps", generate->duration_steps,
+                  "Edge durations in whole steps MIN MAX (default: the model's edge_duration_steps)")
+      ->expected(2);
   gen->add_option("-o,--out", generate->out, "Bundle file to write")->required();
   gen->callback(guarded(ctx, [generate, edges, &ctx] {
     generate->edges_given = edges->count() > 0;

@@ -62,7 +62,8 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
     } else {
       u = actionOf(options.control_grid, index);
     }
-    const int steps = rng.uniformInt(system.minEdgeSteps(), system.maxEdgeSteps());
+    const int steps = options.min_steps > 0 ? rng.uniformInt(options.min_steps, options.max_steps)
+                                            : rng.uniformInt(system.minEdgeSteps(), system.maxEdgeSteps());
     if (!system.stateInBounds(x)) continue;
 
     const State start = x;
@@ -87,6 +88,11 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options) {
   requireFiniteSamplingBounds(system);
+  if (options.min_steps != 0 || options.max_steps != 0) {
+    if (options.min_steps < 1 || options.max_steps < options.min_steps) {
+      throw InputError("--duration-steps", "", fmt::format("needs 1 <= min <= max, got {} {}", options.min_steps, options.max_steps));
+    }
+  }
   if (!options.control_grid.empty()) {
     if (const auto problem = actionGridProblem(options.control_grid, system.controlBounds())) {
       throw InputError("--control-grid", "", *problem);

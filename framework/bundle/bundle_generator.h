@@ -25,6 +25,10 @@ struct BundleGenerationOptions {
   std::uint64_t seed = 1;
   // Empty: controls sampled within bounds. Otherwise one list of values per control component.
   ActionGrid control_grid;
+  // Edge durations in whole steps, [min, max]; {0, 0}: the model's edge_duration_steps. (The
+  // official 1 000-edge library: its 190 actions for 0.1 to 1.0 s.)
+  int min_steps = 0;
+  int max_steps = 0;
 };
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options);

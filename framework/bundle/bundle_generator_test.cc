@@ -101,6 +101,27 @@ TEST(BundleGeneratorControlGrid, EdgesCycleThroughTheCombinationsInOrder) {
   }
 }
 
+// The official 1 000-edge library: the 190 actions for random durations of 1 to 10 steps,
+// whatever the model's own edge durations (1 s for official_unicycle).
+TEST(BundleGeneratorControlGrid, DurationsMayDifferFromTheModels) {
+  const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
+  BundleGenerationOptions options{1000, 42, system->actionGrid()};
+  options.min_steps = 1;
+  options.max_steps = 10;
+  const EdgeBundle bundle = generateBundle(*system, options);
+  int shortest = 100, longest = 0;
+  for (std::size_t i = 0; i < bundle.size(); ++i) {
+    shortest = std::min(shortest, bundle.steps(i));
+    longest = std::max(longest, bundle.steps(i));
+    EXPECT_EQ(bundle.control(i), actionOf(system->actionGrid(), i)) << "edge " << i;
+  }
+  EXPECT_EQ(shortest, 1);
+  EXPECT_EQ(longest, 10);
+  options.min_steps = 0;
+  options.max_steps = 3;
+  EXPECT_THROW(generateBundle(*system, options), InputError);
+}
+
 TEST(BundleGeneratorControlGrid, GridsThatDoNotFitTheSystemAreRefused) {
   const std::shared_ptr<const System> system = testing::builtinSystem("official_unicycle");
   for (const ActionGrid& grid : {ActionGrid{{1.0}}, ActionGrid{{1.0}, {}}, ActionGrid{{6.0}, {0.0}}, ActionGrid{{1.0}, {std::nan("")}}}) {

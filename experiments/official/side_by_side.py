@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Our rerun of the official BBoE benchmark beside its published numbers.
 
-  side_by_side.py RESULTS_DB... [--published FILE] [--out FILE.md]
+  side_by_side.py RESULTS_DB... [--published FILE] [--same-machine FILE] [--out FILE.md]
 
 Each RESULTS_DB is the results.db of a `bboe sweep experiments/official_table2*.yaml`. The published
 numbers are experiments/official/published_results.yaml, transcribed from the official
-repository's README and logs (its header names the source). Times are those of the first
+repository's README and logs (its header names the source); same_machine_results.yaml holds
+the official code's BBoE and GBRRT-MC rerun on this machine, the fairest time comparison (its
+header says how). Times are those of the first
 solution over successful trials, as the official logs and tools/summarize_log.py report them,
 so a planner that solves fewer trials is not credited for the hard ones it missed.
 """
@@ -115,12 +117,13 @@ def cell(theirs):
     return rate, time, cost
 
 
-def build(runs, published):
+def build(runs, published, same_machine=None):
     by_column = {c: [r for r in runs if column_of(r.experiment) == c] for c in COLUMNS}
     out = []
+    rerun = (same_machine or {}).get("from_logs", {})
     out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost "
-               "| official: success | official: mean / median time (s) | official: mean cost |")
-    out.append("|---|---|---|---|---|---|---|---|---|")
+               "| official: success | official: mean / median time (s) | official: mean cost | official here: success | official here: mean / median time (s) |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for column in COLUMNS:
         if not by_column[column]:
             continue
@@ -131,21 +134,22 @@ def build(runs, published):
                 continue
             official = official_row(names, column)
             rate, time, cost = cell(logged.get(official) if official else None)
+            here_rate, here_time, _ = cell(rerun.get(column, {}).get(official) if official else None)
             our_cost = "-" if mine["cost"] != mine["cost"] else f"{mine['cost']:.1f}"
             out.append(f"| {COLUMN_TITLES[column]} | {official or '(ours only)'} | {config_label(planner, row_params(params, column))} | "
                        f"{fmt_rate(mine)} | {fmt_time(mine['mean'])} / {fmt_time(mine['median'])} | {our_cost} | "
-                       f"{rate} | {time} | {cost} |")
+                       f"{rate} | {time} | {cost} | {here_rate} | {here_time} |")
         for official in UNMATCHED_OFFICIAL:
             if official in logged:
                 rate, time, cost = cell(logged[official])
-                out.append(f"| {COLUMN_TITLES[column]} | {official} | not built here | - | - | - | {rate} | {time} | {cost} |")
+                out.append(f"| {COLUMN_TITLES[column]} | {official} | not built here | - | - | - | {rate} | {time} | {cost} | - | - |")
 
     out.append("")
     out.append("BBoE against GBRRT within each implementation (mean time of the first solution, successful "
                "trials; below 1: BBoE is faster; GBRRT-MC with 40 trials on the unicycle columns, GBRRT with 7 on the others):")
     out.append("")
-    out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | BBoE leads in both? |")
-    out.append("|---|---|---|---|---|")
+    out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | official here: BBoE / GBRRT-MC | BBoE leads in both? |")
+    out.append("|---|---|---|---|---|---|")
     for column in COLUMNS:
         if not by_column[column]:
             continue
@@ -156,9 +160,12 @@ def build(runs, published):
         gbrrt_row = official_row(("GBRRT-MC", "GBRRT"), column)
         theirs = (logged["BBoE"]["mean_time_s"] / logged[gbrrt_row]["mean_time_s"]) if "BBoE" in logged and gbrrt_row in logged else float("nan")
         ours = bboe["mean"] / gbrrt["mean"] if gbrrt["mean"] == gbrrt["mean"] and gbrrt["mean"] > 0 else float("nan")
-        both = "-" if ours != ours or theirs != theirs else ("yes" if ours < 1 and theirs < 1 else "no")
+        here = rerun.get(column, {})
+        theirs_here = (here["BBoE"]["mean_time_s"] / here["GBRRT-MC"]["mean_time_s"]) if "BBoE" in here and "GBRRT-MC" in here else float("nan")
+        reference = theirs_here if theirs_here == theirs_here else theirs
+        both = "-" if ours != ours or reference != reference else ("yes" if ours < 1 and reference < 1 else "no")
         out.append(f"| {COLUMN_TITLES[column]} | {ratio(bboe['mean'], gbrrt['mean'])} | {ratio(tried['mean'], gbrrt['mean'])} | "
-                   f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {both} |")
+                   f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {'-' if theirs_here != theirs_here else f'{theirs_here:.2f}'} | {both} |")
     return "\n".join(out) + "\n"
 
 
@@ -166,6 +173,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("db", nargs="+", help="results.db of official_table2*.yaml sweeps")
     parser.add_argument("--published", default=os.path.join(HERE, "published_results.yaml"))
+    parser.add_argument("--same-machine", default=os.path.join(HERE, "same_machine_results.yaml"),
+                        help="the official code rerun on this machine (optional: skipped when the file is absent)")
     parser.add_argument("--out")
     args = parser.parse_args()
     for path, what in [(db, "results database") for db in args.db] + [(args.published, "published results")]:
@@ -175,7 +184,11 @@ def main():
     runs = [run for db in args.db for run in load_runs(db)[0]]
     with open(args.published) as f:
         published = yaml.safe_load(f)
-    text = build(runs, published)
+    same_machine = None
+    if os.path.isfile(args.same_machine):
+        with open(args.same_machine) as f:
+            same_machine = yaml.safe_load(f)
+    text = build(runs, published, same_machine)
     if args.out:
         tmp = args.out + ".tmp"
         with open(tmp, "w") as f:

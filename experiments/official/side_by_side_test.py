@@ -52,6 +52,14 @@ class SideBySideTest(unittest.TestCase):
         self.assertIn("| 0.25 |", ratio_row)   # ours: 0.2 / 0.8
         self.assertIn("| 0.50 |", ratio_row)   # theirs: 0.2 / 0.4
         self.assertTrue(ratio_row.rstrip().endswith("yes |"))
+        # The official code rerun here, where given, decides the verdict.
+        rerun = {"from_logs": {"hard": {
+            "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.5, "median_time_s": 0.4, "mean_cost": 1.0},
+            "GBRRT-MC": {"trials": 50, "successes": 50, "mean_time_s": 0.4, "median_time_s": 0.3, "mean_cost": 1.0}}}}
+        text = side_by_side.build(runs, PUBLISHED, rerun)
+        ratio_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | 0."))
+        self.assertIn("| 1.25 | no |", ratio_row)
+        self.assertIn("| 100 % (50/50) | 0.500 / 0.400 |", next(l for l in text.splitlines() if l.startswith("| Hard tier | BBoE | bboe |")))
 
     def test_kinodynamic_columns_compare_with_plain_gbrrt_at_seven_trials(self):
         published = {"from_logs": {"car_with_trailer": {
@@ -62,7 +70,7 @@ class SideBySideTest(unittest.TestCase):
         text = side_by_side.build(runs, published)
         self.assertIn("| Car with trailer | GBRRT | gbrrt[propagations=7] |", text)
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Car with trailer | 3."))
-        self.assertIn("| 0.50 | no |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
+        self.assertIn("| 0.50 | - | no |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
 
 
 if __name__ == "__main__":

@@ -1,0 +1,86 @@
+# Same-machine run of the OFFICIAL BBoE implementation (Python + Numba), BBoE and GBRRT-MC only.
+#
+# ONLY NUMBERS ARE HERE. The official code was rebuilt and run outside this repository, under
+# /tmp/official_code/ (never copied into /work/main, never committed); this file holds only the
+# numbers it printed.
+#
+# Source: github.com/brsrikrishna/bidirectional_bundle_of_edges_BBoE (MIT licence), "BBoE: Leveraging
+#   Bundle of Edges for Kinodynamic Bidirectional Motion Planning", Bangalore Raghu & Roncone, RA-L 2026.
+#   Text rebuilt from the code-search read_file tool (pages concatenated), which reported commit
+#   9dfbbbccd7c9a635906b46b152cecffe6ea4635b for every file used (README.md: 1192978c05d7eb79b108b48097dff006445e2a81).
+#   Rebuilt verbatim (character count equal to read_file total_chars): src/utils.py, src/gbrrt.py,
+#   src/bboe.py, src/Agents/UniCycle.py, src/mapf_env_square_agent_unicycle.py,
+#   src/unicycle_discrete_actions.py, tools/generate_discrete_eb.py. Rebuilt in part (the parts used,
+#   verbatim; unused classes left out): src/rrt.py (DynamicMatrix, TreeNode only), src/Environments.py
+#   (2-D obstacles + SquareEnvironment), src/edge_bundle.py (EdgeBundle loader, no plotting/generator),
+#   src/kd_tree_unicycle.py (all code, trailing example docstring left out), src/Agents/__init__.py
+#   (UniCycle import only). Not rebuilt (not used by BBoE / GBRRT-MC): sst.py, db_rrt*.py, BoE.py,
+#   printer.py, the other agents and kd trees.
+#   Trial scripts = modified copies: compare_difficulty_curated.py keeps only the GBRRT-MC and BBoE
+#   runners (imports of the other planners dropped; --planners filter unchanged) and ADDS a JIT warm-up
+#   (each planner once, 0.3 s budget, udf_seed=99, on the first Easy world; the official curated script
+#   has none, so the published curated.log's first Easy trial includes Numba compilation: BBoE 1.88 s,
+#   GBRRT-MC 0.12 s); compare_unicycle_bboe_gbrrtmc.py = compare_unicycle.py restricted to the GBRRT-MC
+#   and BBoE blocks (same arguments, GBRRT-MC before BBoE each trial), official warm-up kept for those two.
+#   Both also dump unrounded times to a JSON side file; stdout format unchanged.
+#
+# Edge bundle: edge_bundles/eb_unicycle_discrete_190.npz is binary and could not be read, so it was
+#   regenerated with the repository's own tools/generate_discrete_eb.py (np.savez).
+#   SHA-256 = e2063eb2dba594bb9cac6357874414eb42eb55bcc7645c8cd34b6d1e0e0616c8, which does NOT match the
+#   README's d918fcb5de71b0316f9d08695e2e5b626e3a7410f50594afcd89297e3ba38c4f (nor does the
+#   np.savez_compressed form written by tools/generate_edge_bundles.py: a3c80ece...). The array contents
+#   are evidently equivalent for planning: every path cost below reproduces the published logs.
+#
+# Commands (cwd /tmp/official_code, one python process at a time, output redirected to logs/):
+#   /usr/bin/python3 tools/generate_discrete_eb.py
+#   /usr/bin/python3 trial_scripts/compare_difficulty_curated.py --planners=bboe,gbrrt-mc > logs/curated_bboe_gbrrtmc.log
+#   /usr/bin/python3 trial_scripts/compare_unicycle_bboe_gbrrtmc.py > logs/unicycle_bboe_gbrrtmc.log
+#   50 trials per column (all four tiers x 50, unicycle seeds 0..49), 5 s wall-clock budget, as published.
+#   Wall time: curated 1 min 38 s (incl. 3.3 s warm-up), unicycle 34 s (incl. 3.2 s warm-up).
+#
+# Software: Python 3.11.2 (/usr/bin/python3, Debian 12), NumPy 1.24.2, Numba 0.56.4 (Debian
+#   0.56.4+dfsg-2, llvmlite 0.39.1), SciPy 1.10.1, NetworkX 2.8.8, Matplotlib 3.6.3 (Debian packages).
+#   requirements.txt asks numba>=0.58 and networkx>=3.1 (paper: Numba 0.58.1, NetworkX 3.1); the older
+#   Debian versions ran without error; only warning: NumbaExperimentalFeatureWarning "First-class
+#   function type feature is experimental" (kd_tree_unicycle.py's choice of upper-bound function).
+# Date (`date`): Wed Dec 16 2026, runs 09:08-09:11 UTC.
+# Machine: /proc/cpuinfo model name "Intel(R) Xeon(R) Processor", 2 cores (nproc 2), 24 GB RAM.
+#   Another session's C++ build (cc1plus) ran at times during these runs (load average 1.1 -> 2.7
+#   over the curated run), so times carry some contention. Two repeat runs (run2: plain, after a
+#   60 s compiler-free wait, compiler present in 34 % / 81 % of 1 s samples of curated / unicycle;
+#   run3: same with `nice -n -10`, 53 % / 36 %) gave identical successes and costs and these means (s):
+#     run2: unicycle BBoE 0.184 GBRRT-MC 0.457; easy BBoE 0.038 GBRRT-MC 0.054; medium BBoE 0.092 GBRRT-MC 0.164; hard BBoE 0.159 GBRRT-MC 0.346; very_hard BBoE 0.316 GBRRT-MC 0.738
+#     run3: unicycle BBoE 0.170 GBRRT-MC 0.438; easy BBoE 0.033 GBRRT-MC 0.049; medium BBoE 0.092 GBRRT-MC 0.162; hard BBoE 0.173 GBRRT-MC 0.372; very_hard BBoE 0.288 GBRRT-MC 0.669
+#   The numbers below are run 1 (the plain commands above), fastest of the three or within
+#   0.005 s of the fastest in every cell.
+#
+# Costs reproduced: YES, exactly, per trial. Unicycle: all 50 + 50 trial costs equal
+#   benchmark_logs/unicycle.log. Curated: all 399 successful trial costs equal benchmark_logs/curated.log,
+#   and the one GBRRT-MC failure (Hard trial 2, env_seed 2860, udf_seed 860, 5 s timeout) is the same
+#   as published; BBoE's borderline Very Hard trial 50 (env 63263, udf 76552) succeeded here in 4.24 s
+#   with the published cost 455.0 (published 4.88 s). Same in all three runs.
+#
+# from_logs: per column and planner (names as printed in the logs), over SUCCESSFUL trials only:
+#   mean / median of the per-trial times as printed (2 decimals), mean path cost. Unrounded timer
+#   values (from the JSON side file, same run) differ in the third decimal:
+#     unicycle: BBoE mean 0.1691 median 0.1481; GBRRT-MC mean 0.4168 median 0.3644
+#     easy: BBoE mean 0.0358 median 0.0346; GBRRT-MC mean 0.0526 median 0.0518
+#     medium: BBoE mean 0.0914 median 0.0814; GBRRT-MC mean 0.1658 median 0.1441
+#     hard: BBoE mean 0.1459 median 0.1043; GBRRT-MC mean 0.3172 median 0.1714
+#     very_hard: BBoE mean 0.2847 median 0.1587; GBRRT-MC mean 0.6708 median 0.3670
+from_logs:
+  unicycle:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.169, median_time_s: 0.150, mean_cost: 199.960}
+    GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.417, median_time_s: 0.365, mean_cost: 192.780}
+  easy:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.035, median_time_s: 0.030, mean_cost: 145.280}
+    GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.053, median_time_s: 0.050, mean_cost: 134.560}
+  medium:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.091, median_time_s: 0.080, mean_cost: 177.020}
+    GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.166, median_time_s: 0.145, mean_cost: 160.320}
+  hard:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.145, median_time_s: 0.100, mean_cost: 175.810}
+    GBRRT-MC: {trials: 50, successes: 49, mean_time_s: 0.317, median_time_s: 0.170, mean_cost: 166.265}
+  very_hard:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.284, median_time_s: 0.160, mean_cost: 207.900}
+    GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.671, median_time_s: 0.365, mean_cost: 199.820}

@@ -4,7 +4,6 @@ add_library(bboe_strategies STATIC
   selection/biased_skip_n.cc
   selection/random_edges.cc
   selection/best_of_k.cc
-  selection/best_of_m.cc
   selection/full_boe.cc
   selection/random_single.cc
   selection/rank_table_skip_n.cc

@@ -8,18 +8,18 @@
 # k_bias = 0.85, delta_hr = 8, gamma = 7, k_exploit = 0.7; GBRRT and RRT: 7 random controls and
 # durations per expansion (N_B); RRT goal bias 0.05; BoE goal bias 0.05. Every bundle planner
 # uses the model's default bundle, 50 000 random edges (the official fixed half of 100 000).
-# Not reproduced: the official delta_reach (treaded: 1.0), which leaves reverse nodes already
-# reached by the forward tree out of exploitation; Db-RRT-C (its trees connect with an unrepaired
-# seam, which no validated path can have).
+# delta_reach = 1.0 for BBoE and GBRRT, as this script sets it: reverse nodes within 1.0 of a
+# forward node that exploitation added are no longer exploitation targets. Not reproduced:
+# Db-RRT-C (its trees connect with an unrepaired seam, which no validated path can have).
 name: official_table2_treaded
 scenarios:
   - scenarios/official/treaded.yaml
 planners:
-  - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
+  - {name: bboe, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7, delta_reach: 1.0}}
   # The authors' choices beside the paper's (tried-edge marks, single pops, their reverse tree).
-  - {name: bboe_official, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
-  - {name: gbrrt, params: {propagations: 7, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
-  - {name: gbrrt_eb, params: {propagations: 7, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7}}
+  - {name: bboe_official, params: {N: 5, k_bias: 0.85, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7, delta_reach: 1.0}}
+  - {name: gbrrt, params: {propagations: 7, delta_hr: 8, gamma: 7, p_exploit: 0.7, delta_reach: 1.0}}
+  - {name: gbrrt_eb, params: {propagations: 7, theta: 0.1, delta_hr: 8, gamma: 7, p_exploit: 0.7, delta_reach: 1.0}}
   - {name: rrt, params: {propagations: 7, goal_bias: 0.05}}
   - {name: sst, params: {propagations: 7, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1}}

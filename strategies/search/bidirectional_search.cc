@@ -16,6 +16,7 @@ struct BidirectionalOptions {
   double gamma = 10.0;      // gamma of the shrinking radius r_k
   double delta_hr = 1.0;    // the largest r_k: how far reverse nodes focus the forward tree
   bool pop_once = false;    // a popped forward node never re-enters the queue (the authors' code)
+  double delta_reach = 0.0; // reverse nodes this close to a forward node an exploitation added stop being targets
 };
 
 class BidirectionalSearch final : public TreeSearch {
@@ -26,6 +27,9 @@ class BidirectionalSearch final : public TreeSearch {
     params_.declare("gamma", &o_.gamma, 0.0, 1e6, "gamma of r_k = min(gamma (log|V_rev|/|V_rev|)^(1/(d+1)), delta_hr)");
     params_.declare("delta_hr", &o_.delta_hr, 0.0, 1e6, "delta_hr: the largest heuristic radius r_k");
     params_.declare("pop_once", &o_.pop_once, "a popped forward node never re-enters the queue, as in the authors' code");
+    params_.declare("delta_reach", &o_.delta_reach, 0.0, 1e6,
+                    "after an exploitation, reverse nodes within this distance of the new forward node are no longer "
+                    "exploitation targets (the authors' code, 1.0 on the treaded vehicle); 0: off");
   }
 
  private:
@@ -49,6 +53,8 @@ class BidirectionalSearch final : public TreeSearch {
     // strictly better reverse node, so exploitation never repeats the same (node, target) pair.
     std::vector<double> popped_key(1, kNotQueued);
     std::vector<int> near;
+    // Reverse nodes that a forward node reached by exploitation has consumed (delta_reach).
+    std::vector<char> consumed(1, 0);
     const double d = system.stateDim();
 
     // Lines 14 and 38 share one key: the best g(x) + d(x, y) + h(y) over reverse nodes y near x.
@@ -59,6 +65,7 @@ class BidirectionalSearch final : public TreeSearch {
       }
       double best = std::numeric_limits<double>::infinity();
       for (int y : near) {
+        if (consumed[static_cast<std::size_t>(y)]) continue;
         const double key = forward.node(f).cost + system.distance(forward.node(f).state, reverse.node(y).state) + reverse.node(y).cost;
         if (key < best) {
           best = key;
@@ -89,6 +96,7 @@ class BidirectionalSearch final : public TreeSearch {
         const int x_near = nearestIn(reverse, x_rand);
         if (auto e = run.extender.extend(reverse.node(x_near).state, x_near, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
           const int x_rev = reverse.add(x_near, *e);
+          consumed.push_back(0);
           // updatePriorityQueue: forward nodes now within r_k of the new reverse node.
           {
             PhaseTimer t(run.stats.phases.nearest_neighbour_s);
@@ -108,6 +116,7 @@ class BidirectionalSearch final : public TreeSearch {
       const double c_rand = run.rng.uniform01();
       std::optional<Expansion> e_for;
       int parent = -1;
+      bool exploited = false;
       if (c_rand < q) {
         ++run.stats.exploit_steps;
         int x_pop = -1;
@@ -125,6 +134,7 @@ class BidirectionalSearch final : public TreeSearch {
           if (x_best >= 0) {
             e_for = run.extender.extend(forward.node(x_pop).state, x_pop, reverse.node(x_best).state, TreeDirection::kForward, ExtendRole::kExploit, run.rng, run.stats);
             parent = x_pop;
+            exploited = e_for.has_value();
             ++(e_for ? run.stats.exploit_successes : run.stats.exploit_failures);
           }
         }
@@ -148,6 +158,11 @@ class BidirectionalSearch final : public TreeSearch {
         if (run.scenario.goal.contains(forward.node(x_for).state)) {
           finish(run, forward, x_for);
           break;
+        }
+        if (exploited && o_.delta_reach > 0.0) {
+          PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+          reverse.withinRadius(forward.node(x_for).state, o_.delta_reach, near);
+          for (int y : near) consumed[static_cast<std::size_t>(y)] = 1;
         }
         enqueue(x_for, r_k);
       }

@@ -45,6 +45,21 @@ TEST(HeuristicRadius, FollowsTheFormulaBelowTheCap) {
   EXPECT_GT(heuristicRadius(10.0, 100.0, 100.0, 3.0), heuristicRadius(10.0, 100.0, 1000.0, 3.0));
 }
 
+// delta_reach (the authors' code): reverse nodes near a forward node that exploitation added
+// stop being targets. At 0 the search is the same draw for draw; a reach that covers the world
+// changes which nodes exploitation aims at, so the run differs.
+TEST(BidirectionalSearch, DeltaReachChangesTargetsOnlyWhenPositive) {
+  for (const std::string name : {"bboe", "gbrrt"}) {
+    const PlanResult off = plan(name, "medium", 3, 600, {{"p_exploit", "0.8"}});
+    const PlanResult zero = plan(name, "medium", 3, 600, {{"p_exploit", "0.8"}, {"delta_reach", "0"}});
+    EXPECT_EQ(off.statistics.exploit_successes, zero.statistics.exploit_successes) << name;
+    EXPECT_EQ(off.statistics.forward_tree_size, zero.statistics.forward_tree_size) << name;
+    EXPECT_EQ(off.statistics.propagation_attempts, zero.statistics.propagation_attempts) << name;
+    const PlanResult wide = plan(name, "medium", 3, 600, {{"p_exploit", "0.8"}, {"delta_reach", "100"}});
+    EXPECT_NE(off.statistics.propagation_attempts, wide.statistics.propagation_attempts) << name;
+  }
+}
+
 TEST(BidirectionalSearch, EveryIterationTakesOneForwardRole) {
   for (const std::string name : {"bboe", "gbrrt"}) {
     const PlannerStatistics st = plan(name, "medium", 3, 600).statistics;

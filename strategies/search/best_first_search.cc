@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "strategies/search/tree_search.h"
+#include "strategies/search/witness_set.h"
 
 namespace bboe {
 namespace {
@@ -52,10 +53,7 @@ class BestFirstSearch final : public TreeSearch {
     MinHeap open, deferred;
     std::uint64_t counter = 0;
     open.emplace(h(run.scenario.start), counter++, 0);
-    StateKdTree witnesses(run.system);
-    std::vector<State> witness_states{run.scenario.start};
-    std::vector<int> representative{0};
-    witnesses.add(run.scenario.start);
+    WitnessSet witnesses(run.system, o_.witness_radius, run.scenario.start, 0);
     int head = -1;
     std::vector<Expansion> children;
     const auto usable = [&](int i) { return !expanded[static_cast<std::size_t>(i)] && active[static_cast<std::size_t>(i)]; };
@@ -100,16 +98,13 @@ class BestFirstSearch final : public TreeSearch {
         const double g = tree.node(c).cost;
         bool is_active = true;
         if (o_.witness_radius > 0.0) {
-          const int w = witnesses.nearest(e.new_state);
-          if (run.system.distance(witness_states[static_cast<std::size_t>(w)], e.new_state) > o_.witness_radius) {
-            witnesses.add(e.new_state);
-            witness_states.push_back(e.new_state);
-            representative.push_back(c);
-          } else if (g < tree.node(representative[static_cast<std::size_t>(w)]).cost) {
-            active[static_cast<std::size_t>(representative[static_cast<std::size_t>(w)])] = 0;
-            representative[static_cast<std::size_t>(w)] = c;
-          } else {
-            is_active = false;
+          int witness = -1;
+          const WitnessSet::Verdict verdict = witnesses.judge(e.new_state, g, tree, witness);
+          is_active = verdict != WitnessSet::Verdict::kDominated;
+          if (is_active) {
+            if (const int replaced = witnesses.admit(verdict, witness, e.new_state, c); replaced >= 0) {
+              active[static_cast<std::size_t>(replaced)] = 0;
+            }
           }
         }
         active.push_back(is_active ? 1 : 0);

@@ -19,6 +19,7 @@
 
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
+#include "strategies/search/witness_set.h"
 
 namespace bboe {
 namespace {
@@ -43,11 +44,7 @@ class SstSearch final : public TreeSearch {
   void search(Run& run) override {
     SearchTree tree(run.system, run.scenario.start);
     std::vector<char> active{1};
-    // Witness w sits at witness_states[w] and keeps representative[w] active.
-    StateKdTree witnesses(run.system);
-    std::vector<State> witness_states{run.scenario.start};
-    std::vector<int> representative{0};
-    witnesses.add(run.scenario.start);
+    WitnessSet witnesses(run.system, o_.pruning_radius, run.scenario.start, 0);
     std::vector<int> near;
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
       run.stats.iterations = k;
@@ -65,19 +62,13 @@ class SstSearch final : public TreeSearch {
         finish(run, tree, tree.add(parent, *e));
         break;
       }
-      const int witness = witnesses.nearest(e->new_state);
-      const bool new_region = run.system.distance(witness_states[static_cast<std::size_t>(witness)], e->new_state) > o_.pruning_radius;
-      const int rival = representative[static_cast<std::size_t>(witness)];
-      if (!new_region && tree.node(parent).cost + e->length >= tree.node(rival).cost) continue;  // dominated
+      int witness = -1;
+      const WitnessSet::Verdict verdict = witnesses.judge(e->new_state, tree.node(parent).cost + e->length, tree, witness);
+      if (verdict == WitnessSet::Verdict::kDominated) continue;
       const int added = tree.add(parent, *e);
       active.push_back(1);
-      if (new_region) {
-        witnesses.add(e->new_state);
-        witness_states.push_back(e->new_state);
-        representative.push_back(added);
-      } else {
-        active[static_cast<std::size_t>(rival)] = 0;
-        representative[static_cast<std::size_t>(witness)] = added;
+      if (const int replaced = witnesses.admit(verdict, witness, e->new_state, added); replaced >= 0) {
+        active[static_cast<std::size_t>(replaced)] = 0;
       }
     }
     run.stats.forward_tree_size = tree.size();

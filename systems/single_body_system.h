@@ -36,7 +36,7 @@ class SingleBodySystem : public System {
       placeOrientedBox(out.bodies[0], x[0], x[1], x[2], body_.box.length, body_.box.width, inflation);
     } else {
       // A disc does not turn with yaw: the polygon's orientation stays fixed.
-      placeCircumscribedPolygon(out.bodies[0], x[0], x[1], body_.radius + inflation, kBodyCircleSides);
+      placeCircumscribedPolygon<kBodyCircleSides>(out.bodies[0], x[0], x[1], body_.radius + inflation);
     }
   }
   double boundingRadius() const override {

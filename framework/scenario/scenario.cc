@@ -69,7 +69,7 @@ Polygon readCircle(const YamlField& obstacle) {
   const std::vector<double> center = obstacle["center"].numbers(2);
   const double radius = obstacle["radius"].number();
   if (!(radius > 0.0)) obstacle["radius"].fail(fmt::format("{} must be positive", radius));
-  return circumscribedPolygon(center[0], center[1], radius, kObstacleCircleSides);
+  return circumscribedPolygon<kObstacleCircleSides>(center[0], center[1], radius);
 }
 
 Polygon readBox(const YamlField& obstacle) {

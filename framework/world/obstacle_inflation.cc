@@ -21,7 +21,7 @@ ExactPolygon counterClockwise(const Polygon& polygon) {
 
 Polygon inflateObstacle(const Polygon& obstacle, double margin) {
   if (margin <= 0.0) return obstacle;
-  const ExactPolygon disc = counterClockwise(circumscribedPolygon(0.0, 0.0, margin, kObstacleCircleSides));
+  const ExactPolygon disc = counterClockwise(circumscribedPolygon<kObstacleCircleSides>(0.0, 0.0, margin));
   const CGAL::Polygon_with_holes_2<ExactKernel> sum = CGAL::minkowski_sum_2(counterClockwise(obstacle), disc);
   Polygon out;
   for (auto v = sum.outer_boundary().vertices_begin(); v != sum.outer_boundary().vertices_end(); ++v) {

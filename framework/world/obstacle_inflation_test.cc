@@ -50,7 +50,7 @@ TEST(ObstacleInflationTest, APointJustInsideTheBufferCollidesBesideAnEdgeAndOffA
 
 TEST(ObstacleInflationTest, EveryPointCloserThanTheBufferCollides) {
   const double b = 0.6;
-  for (const Polygon& obstacle : {kBox, kU, circumscribedPolygon(1.0, 1.0, 1.5, kObstacleCircleSides)}) {
+  for (const Polygon& obstacle : {kBox, kU, circumscribedPolygon<kObstacleCircleSides>(1.0, 1.0, 1.5)}) {
     const World world(kBounds, {inflateObstacle(obstacle, b)});
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> coordinate(-2.0, 6.0);
@@ -76,7 +76,7 @@ TEST(ObstacleInflationTest, TheNotchOfAUNarrowsByTheBufferOnBothSides) {
 }
 
 TEST(ObstacleInflationTest, ACirclePolygonHoldsItsDisc) {
-  const World world(kBounds, {circumscribedPolygon(0.0, 0.0, 2.0, kObstacleCircleSides)});
+  const World world(kBounds, {circumscribedPolygon<kObstacleCircleSides>(0.0, 0.0, 2.0)});
   for (int i = 0; i < 360; ++i) {
     const double a = i * std::numbers::pi / 180.0;
     ASSERT_FALSE(world.isValid(speck((2.0 - 1e-6) * std::cos(a), (2.0 - 1e-6) * std::sin(a)))) << i;

@@ -5,7 +5,6 @@
 
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
-
 #include "framework/world/state_validity_checker.h"
 #include "strategies/checked_motion.h"
 
@@ -17,17 +16,16 @@ namespace {
 class ControlDraw {
  public:
   ControlDraw(const System& system, const EdgeBundle* bundle, double theta)
-      : system_(system), bundle_(bundle), query_(bundle ? std::optional<BundleQuery>(std::in_place, *bundle, system) : std::nullopt),
-        theta_(theta) {}
+      : system_(system), query_(bundle ? std::optional<BundleQuery>(std::in_place, *bundle, system) : std::nullopt), theta_(theta) {}
 
   // Called once per expansion, before the draws: the bundle's near edges of the node.
   void beginExpansion(const State& node, TreeDirection direction) {
-    if (!bundle_ || bundle_->nonPoseDim() == 0) return;
+    if (!query_ || query_->bundle().nonPoseDim() == 0) return;
     query_->nearEdges(node, theta_, direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward, ws_);
   }
   // False when the bundle has no edge near the node.
   bool draw(Rng& rng, Control& u, int& steps) const {
-    if (!bundle_) {
+    if (!query_) {
       if (system_.actionGrid().empty()) {
         for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
       } else {
@@ -36,20 +34,20 @@ class ControlDraw {
       steps = system_.minEdgeSteps() + static_cast<int>(rng.uniformIndex(system_.maxEdgeSteps() - system_.minEdgeSteps() + 1));
       return true;
     }
-    const bool every_edge = bundle_->nonPoseDim() == 0;
-    const std::size_t candidates = every_edge ? bundle_->size() : ws_.near.size();
+    const EdgeBundle& bundle = query_->bundle();
+    const bool every_edge = bundle.nonPoseDim() == 0;
+    const std::size_t candidates = every_edge ? bundle.size() : ws_.near.size();
     if (candidates == 0) return false;
     const std::size_t pick = rng.uniformIndex(candidates);
     const std::size_t edge = every_edge ? pick : ws_.near[pick];
-    u = bundle_->control(edge);
-    steps = static_cast<int>(bundle_->steps(edge));
+    u = bundle.control(edge);
+    steps = bundle.steps(edge);
     return true;
   }
 
  private:
   const System& system_;
-  const EdgeBundle* bundle_;
-  std::optional<BundleQuery> query_;
+  std::optional<BundleQuery> query_;  // none: controls are sampled
   double theta_;
   BundleQueryWorkspace ws_;
 };

@@ -5,6 +5,7 @@
 
 #include "experiments/manifest.h"
 #include "experiments/ompl_log_export.h"
+#include "framework/core/input_error.h"
 #include "experiments/report_runner.h"
 #include "experiments/sweep.h"
 #include "cli/cli_context.h"
@@ -17,6 +18,7 @@ struct ExperimentArguments {
   std::string results_dir;
   std::string out;
   std::string ompl_log;
+  std::string dynobench_out;
 };
 
 int runSweepCommand(const ExperimentArguments& args, const CliContext& ctx) {
@@ -42,10 +44,18 @@ void addExperimentCommands(CLI::App& app, CliContext& ctx) {
   sweep->add_option("--out", args->out, "Results folder")->required();
   sweep->callback(guarded(ctx, [args, &ctx] { return runSweepCommand(*args, ctx); }));
 
-  CLI::App* exporter = app.add_subcommand("export", "Write a sweep's results as OMPL benchmark logs");
-  exporter->add_option("dir", args->results_dir, "Results folder of `bboe sweep`")->required();
-  exporter->add_option("--ompl-log", args->ompl_log, "Log file (one per scenario when there are several)")->required();
-  exporter->callback(guarded(ctx, [args] { return runExportCommand(*args); }));
+  CLI::App* exporter = app.add_subcommand("export", "Write a sweep's results as OMPL benchmark logs, or a solution in dynobench's format");
+  exporter->add_option("input", args->results_dir, "Results folder of `bboe sweep` (--ompl-log), or a solution file (--dynobench)")->required();
+  CLI::Option* ompl = exporter->add_option("--ompl-log", args->ompl_log, "Log file (one per scenario when there are several)");
+  CLI::Option* dynobench = exporter->add_option("--dynobench", args->dynobench_out,
+                                                "dynobench trajectory YAML: states and actions at every dt, cost in seconds");
+  ompl->excludes(dynobench);
+  exporter->callback(guarded(ctx, [args, &ctx] {
+    if (args->ompl_log.empty() && args->dynobench_out.empty()) {
+      throw InputError("export", "--ompl-log", "give --ompl-log FILE (a sweep) or --dynobench FILE (a solution)");
+    }
+    return args->dynobench_out.empty() ? runExportCommand(*args) : exportDynobench(args->results_dir, args->dynobench_out, ctx);
+  }));
 
   CLI::App* report = app.add_subcommand("report", "Figures, tables and the paper-claims check of a sweep (matplotlib)");
   report->add_option("dir", args->results_dir, "Results folder of `bboe sweep`")->required();

@@ -14,8 +14,8 @@ void addListCommand(CLI::App& app, CliContext& ctx) {
     fmt::print("systems:\n");
     for (const SystemEntry& e : ctx.systems->entries()) {
       std::string aliases;
-      for (const std::string& a : e.aliases) aliases += (aliases.empty() ? "" : ", ") + a;
-      fmt::print("  {:<22} {}{}\n", e.name, e.summary, aliases.empty() ? "" : " (alias: " + aliases + ")");
+      for (const std::string& a : e.dynobench_types) aliases += (aliases.empty() ? "" : ", ") + a;
+      fmt::print("  {:<22} {}{}\n", e.name, e.summary, aliases.empty() ? "" : " (dynobench: " + aliases + ")");
     }
     fmt::print("\nedge-selection strategies:\n");
     for (const EdgeSelectionEntry& e : edgeSelections()) fmt::print("  {:<22} {}\n", e.name, e.summary);

@@ -117,6 +117,11 @@ void readSharedModelValues(const ModelReader& model, SystemDescription& descript
     if (edges != std::floor(edges) || edges > 1e8) model.fail("bundle_edges", fmt::format("{} is not a whole number up to 1e8", edges));
     description.bundle_edges = static_cast<std::size_t>(edges);
   }
+  if (model.has("integrator")) {
+    const std::string integrator = model.text("integrator");
+    if (integrator != "rk4" && integrator != "euler") model.fail("integrator", "expected rk4 or euler");
+    description.integrator = integrator == "euler" ? Integrator::kEuler : Integrator::kRk4;
+  }
   if (model.has("action_grid")) {
     description.action_grid = model.numberLists("action_grid", static_cast<std::size_t>(description.control_dim));
     if (const auto problem = actionGridProblem(description.action_grid, description.control_bounds)) {

@@ -21,6 +21,12 @@ State System::step(const State& x, const Control& u) const { return stepBy(x, u,
 
 State System::stepBy(const State& x, const Control& u, double h) const {
   State k1(d_.state_dim), k2(d_.state_dim), k3(d_.state_dim), k4(d_.state_dim);
+  if (d_.integrator == Integrator::kEuler) {
+    derivative(d_.saturated_indices.empty() ? x : saturated(x), u, k1);
+    State next = x + h * k1;
+    for (int a : d_.angle_indices) next[a] = wrapAngle(next[a]);
+    return d_.saturated_indices.empty() ? next : saturated(next);
+  }
   if (d_.saturated_indices.empty()) {
     derivative(x, u, k1);
     derivative(x + 0.5 * h * k1, u, k2);
@@ -98,6 +104,7 @@ std::uint64_t System::parameterHash() const {
   hashBytes(hash, &d_.max_edge_steps, sizeof d_.max_edge_steps);
   for (int i = 0; i < d_.state_dim; ++i) hashDouble(hash, d_.distance_weights[i]);
   for (int i : d_.saturated_indices) hashBytes(hash, &i, sizeof i);
+  hashBytes(hash, &d_.integrator, sizeof d_.integrator);
   hashBytes(hash, &d_.bundle_edges, sizeof d_.bundle_edges);
   for (const std::vector<double>& values : d_.action_grid) {
     const std::size_t count = values.size();

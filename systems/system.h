@@ -17,6 +17,9 @@ namespace bboe {
 inline constexpr std::size_t kDefaultBundleEdges = 10000;
 
 // The model's numbers, as parsed from its YAML file. Derived systems fill the fields they use.
+// How step() integrates: classic RK4, or explicit Euler as dynobench's models do.
+enum class Integrator { kRk4, kEuler };
+
 struct SystemDescription {
   std::string name;                 // registry name, e.g. "diff_drive"
   int state_dim = 0;
@@ -45,6 +48,8 @@ struct SystemDescription {
   // planners then draw controls from it, and the default bundle is the set itself, one edge
   // per action. Empty: any control within bounds.
   ActionGrid action_grid;
+  // Model key `integrator: rk4 | euler`; dynobench's robot types integrate with Euler.
+  Integrator integrator = Integrator::kRk4;
 };
 
 class System {
@@ -70,7 +75,7 @@ class System {
   // The state's time derivative under a constant control.
   virtual void derivative(const State& x, const Control& u, State& x_dot) const = 0;
 
-  // One classic RK4 step of length dt(); angle components are wrapped into [-pi, pi), and
+  // One step of length dt() (RK4, or Euler where the model says so); angle components are wrapped into [-pi, pi), and
   // saturated components clamped to their bounds (see SystemDescription::saturated_indices).
   State step(const State& x, const Control& u) const;
   // The same RK4 step with length h; a negative h integrates backward in time (the

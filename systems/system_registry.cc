@@ -18,6 +18,12 @@ namespace {
 
 std::string embeddedSource(const SystemEntry& entry) { return "<embedded>/systems/models/" + entry.name + ".yaml"; }
 
+// A dynobench type names its model integrated as dynobench does.
+YAML::Node asAskedFor(YAML::Node model, const SystemEntry& entry, const std::string& name_or_type) {
+  if (name_or_type != entry.name) model["integrator"] = "euler";
+  return model;
+}
+
 // The embedded defaults with every key of the user's file on top. Keys the defaults lack are
 // refused, so a typo does not silently leave a default in place.
 YAML::Node loadModelOverDefaults(const SystemEntry& entry, const std::string& model_path) {
@@ -53,7 +59,7 @@ std::vector<std::string> SystemRegistry::names() const {
 const SystemEntry* SystemRegistry::find(const std::string& name_or_alias) const {
   for (const SystemEntry& entry : entries_) {
     if (entry.name == name_or_alias) return &entry;
-    for (const std::string& alias : entry.aliases) {
+    for (const std::string& alias : entry.dynobench_types) {
       if (alias == name_or_alias) return &entry;
     }
   }
@@ -71,15 +77,18 @@ const SystemEntry& SystemRegistry::require(const std::string& name_or_alias) con
 std::shared_ptr<const System> SystemRegistry::makeDefault(const std::string& name_or_alias) const {
   const SystemEntry& entry = require(name_or_alias);
   const std::lock_guard lock(defaults_mutex_);
-  std::shared_ptr<const System>& cached = defaults_[entry.name];
-  if (!cached) cached = entry.factory(YAML::Load(std::string(entry.default_model_yaml)), embeddedSource(entry));
+  std::shared_ptr<const System>& cached = defaults_[name_or_alias];
+  if (!cached) {
+    cached = entry.factory(asAskedFor(YAML::Load(std::string(entry.default_model_yaml)), entry, name_or_alias),
+                           embeddedSource(entry));
+  }
   return cached;
 }
 
 std::shared_ptr<const System> SystemRegistry::makeFromModelFile(const std::string& name_or_alias,
                                                                 const std::string& model_path) const {
   const SystemEntry& entry = require(name_or_alias);
-  return entry.factory(loadModelOverDefaults(entry, model_path), model_path);
+  return entry.factory(asAskedFor(loadModelOverDefaults(entry, model_path), entry, name_or_alias), model_path);
 }
 
 void registerBuiltinSystems(SystemRegistry& registry) {

@@ -23,7 +23,9 @@ using SystemFactory = std::function<std::unique_ptr<System>(const YAML::Node& mo
 
 struct SystemEntry {
   std::string name;
-  std::vector<std::string> aliases;  // e.g. dynobench's "unicycle1_v0"
+  // dynobench's names for this model ("unicycle1_v0"): the same model, integrated as
+  // dynobench integrates it (explicit Euler at dt), so its problems keep their own dynamics.
+  std::vector<std::string> dynobench_types;
   std::string summary;
   std::string_view default_model_yaml;  // the embedded model file
   SystemFactory factory;
@@ -32,12 +34,13 @@ struct SystemEntry {
 class SystemRegistry {
  public:
   void add(SystemEntry entry);
-  // By name or alias; nullptr when unknown.
+  // By name or dynobench type; nullptr when unknown.
   const SystemEntry* find(const std::string& name_or_alias) const;
   const std::vector<SystemEntry>& entries() const { return entries_; }
   std::vector<std::string> names() const;
 
-  // The system with its embedded default model, or with a model file's values on top of it.
+  // The system with its embedded default model, or with a model file's values on top of it;
+  // asked by a dynobench type, with `integrator: euler` as well.
   // Throws InputError for an unknown name or a bad model. Defaults are built once and shared.
   std::shared_ptr<const System> makeDefault(const std::string& name_or_alias) const;
   std::shared_ptr<const System> makeFromModelFile(const std::string& name_or_alias, const std::string& model_path) const;

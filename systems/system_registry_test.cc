@@ -43,7 +43,29 @@ TEST(SystemRegistryTest, RegisteringANameTwiceIsRefused) {
 }
 
 TEST(SystemRegistryTest, DefaultsAreBuiltOnceAndShared) {
-  EXPECT_EQ(builtinSystems().makeDefault("diff_drive"), builtinSystems().makeDefault("unicycle1_v0"));
+  EXPECT_EQ(builtinSystems().makeDefault("diff_drive"), builtinSystems().makeDefault("diff_drive"));
+  EXPECT_EQ(builtinSystems().makeDefault("unicycle1_v0"), builtinSystems().makeDefault("unicycle1_v0"));
+}
+
+// dynobench integrates its models with explicit Euler at dt (iDb-A*'s stored solutions replay
+// to 1e-5 that way and drift by centimetres under RK4), so its types are the same models
+// integrated so, with their own parameter hash and bundles.
+TEST(SystemRegistryTest, DynobenchTypesIntegrateAsDynobenchDoes) {
+  for (const auto& [type, name] : {std::pair{"unicycle1_v0", "diff_drive"}, std::pair{"unicycle2_v0", "unicycle"},
+                                   std::pair{"car1_v0", "car_with_trailer"}}) {
+    const auto ours = builtinSystems().makeDefault(name);
+    const auto theirs = builtinSystems().makeDefault(type);
+    EXPECT_EQ(ours->description().integrator, Integrator::kRk4);
+    EXPECT_EQ(theirs->description().integrator, Integrator::kEuler);
+    EXPECT_NE(ours->parameterHash(), theirs->parameterHash()) << type;
+    State x = State::Zero(theirs->stateDim());
+    Control u = theirs->controlBounds().upper;
+    State x_dot(theirs->stateDim());
+    theirs->derivative(x, u, x_dot);
+    const State euler = x + theirs->dt() * x_dot;
+    EXPECT_LT((theirs->step(x, u) - euler).norm(), 1e-12) << type;
+    EXPECT_GT((ours->step(x, u) - euler).norm(), 1e-6) << type;
+  }
 }
 
 TEST(SystemRegistryTest, ModelFileKeysOverrideTheDefaults) {

@@ -1,6 +1,7 @@
 # Scenario files (dynobench problems plus extensions) and the randomized benchmark worlds.
 add_library(bboe_scenario STATIC
   yaml_field.cc
+  goal_region.cc
   scenario.cc
   scenario_yaml_writer.cc
   free_space_grid.cc

@@ -3,6 +3,7 @@
 
 #include "framework/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <filesystem>
@@ -22,25 +23,6 @@
 #include "systems/system_registry.h"
 
 namespace bboe {
-
-bool GoalRegion::contains(const State& x) const {
-  if (System::positionDistance(x, goal) > position_tolerance) return false;
-  if (distance_metric && distance_metric->distance(x, goal) > distance_tolerance) return false;
-  return yaw_tolerance < 0.0 || std::abs(angleDifference(x[2], goal[2])) <= yaw_tolerance;
-}
-
-double GoalRegion::positionRadius() const {
-  if (!distance_metric) return position_tolerance;
-  return std::min(position_tolerance, distance_tolerance / distance_metric->distanceWeights()[0]);
-}
-
-std::string GoalRegion::describe() const {
-  const std::string where = distance_metric ? fmt::format("within {} in the system's distance", distance_tolerance)
-                                            : fmt::format("within {} m", position_tolerance);
-  const std::string both = distance_metric && std::isfinite(position_tolerance) ? fmt::format(" and {} m", position_tolerance) : "";
-  const std::string yaw = yaw_tolerance < 0.0 ? "yaw free" : fmt::format("yaw within {} rad", yaw_tolerance);
-  return fmt::format("{}{}, {}", where, both, yaw);
-}
 
 namespace {
 
@@ -145,17 +127,44 @@ State readState(const YamlField& field, const StateValidityChecker& checker) {
   return x;
 }
 
-GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::shared_ptr<const System>& system) {
-  GoalRegion region{std::move(goal)};
-  const std::optional<YamlField> tolerance = root.optional("goal_tolerance");
-  if (!tolerance) return region;
-  if (const std::optional<YamlField> distance = tolerance->optional("distance")) {
-    region.distance_tolerance = distance->number();
-    if (!(region.distance_tolerance > 0.0)) distance->fail("must be positive");
-    region.distance_metric = system;
-    // The ball alone decides, unless a position tolerance is given as well.
-    region.position_tolerance = std::numeric_limits<double>::infinity();
+// Per-component tolerances by the system's state names: `state: {v: 0.05, w: 0.05}`.
+std::vector<ComponentTolerance> readComponentTolerances(const YamlField& field, const System& system) {
+  const std::vector<std::string>& names = system.description().state_names;
+  const std::vector<int>& angles = system.angleIndices();
+  std::vector<ComponentTolerance> components;
+  for (const auto& [key, value] : field.entries()) {
+    const auto it = std::find(names.begin(), names.end(), key);
+    if (it == names.end()) value.fail(fmt::format("unknown state component \"{}\" (known: {})", key, fmt::join(names, ", ")));
+    const int index = static_cast<int>(it - names.begin());
+    if (index < 3) value.fail("x, y and yaw have their own keys: position and yaw");
+    const double tolerance = value.number();
+    if (!(tolerance >= 0.0)) value.fail("must not be negative");
+    components.push_back({key, index, tolerance, std::find(angles.begin(), angles.end(), index) != angles.end()});
   }
+  return components;
+}
+
+// A whole-state ball: `distance` in the system's distance, `dynobench` in dynobench's.
+void readBall(const YamlField& tolerance, const char* key, GoalDistance metric, const std::shared_ptr<const System>& system,
+              GoalRegion& region) {
+  const std::optional<YamlField> field = tolerance.optional(key);
+  if (!field) return;
+  if (region.ball) field->fail("one whole-state ball only: give distance or dynobench, not both");
+  const double radius = field->number();
+  if (!(radius > 0.0)) field->fail("must be positive");
+  region.ball = std::make_shared<const GoalBall>(GoalBall{metric, radius, system});
+  // The ball alone decides, unless a position tolerance is given as well.
+  region.position_tolerance = std::numeric_limits<double>::infinity();
+}
+
+// Without goal_tolerance, a problem naming its robot by dynobench's type gets dynobench's test.
+GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::shared_ptr<const System>& system,
+                             bool dynobench_problem) {
+  const std::optional<YamlField> tolerance = root.optional("goal_tolerance");
+  if (!tolerance) return dynobench_problem ? dynobenchGoal(std::move(goal), system) : GoalRegion{std::move(goal)};
+  GoalRegion region{std::move(goal)};
+  readBall(*tolerance, "distance", GoalDistance::kSystem, system, region);
+  readBall(*tolerance, "dynobench", GoalDistance::kDynobench, system, region);
   if (const std::optional<YamlField> position = tolerance->optional("position")) {
     region.position_tolerance = position->number();
     if (!(region.position_tolerance > 0.0)) position->fail("must be positive");
@@ -163,6 +172,9 @@ GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::share
   if (const std::optional<YamlField> yaw = tolerance->optional("yaw")) {
     region.yaw_tolerance = yaw->number();
     if (region.yaw_tolerance < 0.0) yaw->fail("must not be negative");
+  }
+  if (const std::optional<YamlField> state = tolerance->optional("state")) {
+    region.components = readComponentTolerances(*state, *system);
   }
   return region;
 }
@@ -193,11 +205,13 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const StateValidityChecker checker(*system, world);
   State start = readState(robot["start"], checker);
   State goal = readState(robot["goal"], checker);
-  GoalRegion goal_region = readGoalTolerance(root, std::move(goal), system);
+  const bool dynobench_problem = robot["type"].text() != system->name();  // a dynobench type, not our name
+  GoalRegion goal_region = readGoalTolerance(root, std::move(goal), system, dynobench_problem);
 
   const std::string scenario_name =
       name ? name->text() : std::filesystem::path(source_name).stem().string();
-  return Scenario{scenario_name, "", std::move(system), std::move(world), std::move(start), std::move(goal_region)};
+  return Scenario{scenario_name, "", std::move(system), robot["type"].text(), std::move(world), std::move(start),
+                  std::move(goal_region)};
 }
 
 Scenario loadScenario(const std::string& path, const SystemRegistry& systems) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "framework/core/types.h"
+#include "framework/scenario/goal_region.h"
 #include "framework/world/world.h"
 #include "systems/system.h"
 
@@ -13,27 +14,13 @@ namespace bboe {
 
 class SystemRegistry;
 
-struct GoalRegion {
-  State goal;
-  double position_tolerance = 0.5;  // metres, on (x, y)
-  double yaw_tolerance = -1.0;      // radians on yaw; negative: yaw is free
-  // A ball in the system's own distance (System::distance, over the whole state with the
-  // model's weights), as the official BBoE goals (radius 0.6 in (dx, dy, 0.25 dv) for the car):
-  // used when `distance_metric` is set.
-  double distance_tolerance = 0.0;
-  std::shared_ptr<const System> distance_metric;
-
-  bool contains(const State& x) const;
-  // The radius around the goal's (x, y) that holds every goal state's position.
-  double positionRadius() const;
-  // "within 0.5 m, yaw free", "within 0.6 of the goal in the system's distance, yaw free"
-  std::string describe() const;
-};
-
 struct Scenario {
   std::string name;
   std::string path;  // the file it came from ("" for generated ones)
   std::shared_ptr<const System> system;
+  // The robot type as the file names it: a dynobench type ("car1_v0") names our model
+  // integrated as dynobench does; "" means system->name().
+  std::string robot_type;
   World world;
   State start;
   GoalRegion goal;

@@ -87,8 +87,12 @@ TEST(Dynobench, BoxesBecomeRectangles) {
   EXPECT_NEAR(box.max_x, 4.6, 1e-12);
   EXPECT_NEAR(box.min_y, 1.4, 1e-12);
   EXPECT_NEAR(box.max_y, 4.6, 1e-12);
-  EXPECT_EQ(s.goal.position_tolerance, 0.5);  // the default when goal_tolerance is absent
-  EXPECT_LT(s.goal.yaw_tolerance, 0.0);
+  // Without goal_tolerance a dynobench problem keeps dynobench's own test.
+  ASSERT_TRUE(s.goal.ball != nullptr);
+  EXPECT_EQ(s.goal.ball->metric, GoalDistance::kDynobench);
+  EXPECT_EQ(s.goal.ball->radius, kDynobenchGoalTolerance);
+  EXPECT_EQ(s.robot_type, "unicycle1_v0");
+  EXPECT_EQ(s.system->description().integrator, Integrator::kEuler);
 }
 
 void expectSameScenario(const Scenario& a, const Scenario& b) {
@@ -223,8 +227,9 @@ TEST(ScenarioParse, ADistanceGoalIsABallInTheSystemsDistance) {
   EXPECT_TRUE(car.goal.contains(x));
   EXPECT_DOUBLE_EQ(car.goal.positionRadius(), 0.6);
   const Scenario again = parseScenario(scenarioToYaml(car), "written.yaml", builtinSystems());
-  EXPECT_TRUE(again.goal.distance_metric != nullptr);
-  EXPECT_EQ(again.goal.distance_tolerance, 0.6);
+  ASSERT_TRUE(again.goal.ball != nullptr);
+  EXPECT_EQ(again.goal.ball->metric, GoalDistance::kSystem);
+  EXPECT_EQ(again.goal.ball->radius, 0.6);
   EXPECT_FALSE(again.goal.contains(State(State::Zero(6))));
   EXPECT_THROW(parseScenario(kValid + "goal_tolerance: {distance: 0}\n", "bad.yaml", builtinSystems()), InputError);
 }

@@ -117,7 +117,7 @@ std::string scenarioToYaml(const Scenario& scenario) {
   out << YAML::EndSeq << YAML::EndMap;
 
   out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  out << YAML::Key << "type" << YAML::Value << scenario.system->name();
+  out << YAML::Key << "type" << YAML::Value << (scenario.robot_type.empty() ? scenario.system->name() : scenario.robot_type);
   out << YAML::Key << "start" << YAML::Value;
   emitState(out, scenario.start);
   out << YAML::Key << "goal" << YAML::Value;
@@ -128,11 +128,17 @@ std::string scenarioToYaml(const Scenario& scenario) {
   if (std::isfinite(scenario.goal.position_tolerance)) {
     out << YAML::Key << "position" << YAML::Value << numberText(scenario.goal.position_tolerance);
   }
-  if (scenario.goal.distance_metric) {
-    out << YAML::Key << "distance" << YAML::Value << numberText(scenario.goal.distance_tolerance);
+  if (const GoalBall* ball = scenario.goal.ball.get()) {
+    const char* key = ball->metric == GoalDistance::kDynobench ? "dynobench" : "distance";
+    out << YAML::Key << key << YAML::Value << numberText(ball->radius);
   }
   if (scenario.goal.yaw_tolerance >= 0.0) {
     out << YAML::Key << "yaw" << YAML::Value << numberText(scenario.goal.yaw_tolerance);
+  }
+  if (!scenario.goal.components.empty()) {
+    out << YAML::Key << "state" << YAML::Value << YAML::BeginMap;
+    for (const ComponentTolerance& c : scenario.goal.components) out << YAML::Key << c.name << YAML::Value << numberText(c.tolerance);
+    out << YAML::EndMap;
   }
   out << YAML::EndMap;
 

@@ -56,6 +56,16 @@ std::vector<YamlField> YamlField::elements() const {
   return out;
 }
 
+std::vector<std::pair<std::string, YamlField>> YamlField::entries() const {
+  expectMap();
+  std::vector<std::pair<std::string, YamlField>> out;
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    out.emplace_back(key, YamlField(item.second, source_, path_.empty() ? key : path_ + "." + key));
+  }
+  return out;
+}
+
 double YamlField::number() const {
   if (!node_.IsScalar()) fail("expected a number");
   double value = 0.0;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -30,6 +31,8 @@ class YamlField {
 
   // The elements of a required list.
   std::vector<YamlField> elements() const;
+  // The keys and values of a map, in file order.
+  std::vector<std::pair<std::string, YamlField>> entries() const;
 
   double number() const;  // finite
   std::string text() const;

@@ -19,6 +19,9 @@ namespace {
 constexpr double kStepRelativeTolerance = 1e-9;
 constexpr double kStartTolerance = 1e-6;
 constexpr double kCostRelativeTolerance = 1e-6;
+// Controls are read back from text: a bound written with 6 significant digits (dynobench's
+// 1.0472 for the model's 1.047198) is off by at most half a unit in its sixth digit, 5e-6 of it.
+constexpr double kControlBoundRelativeTolerance = 5e-6;
 // Guards the step-count conversion and keeps a corrupt duration from running for hours.
 constexpr double kMaxSegmentSteps = 1e7;
 
@@ -32,6 +35,18 @@ double stateDifference(const System& system, const State& a, const State& b) {
   State delta = a - b;
   for (int i : system.angleIndices()) delta[i] = angleDifference(a[i], b[i]);
   return delta.cwiseAbs().maxCoeff();
+}
+
+bool controlWithinBounds(const ControlBounds& bounds, const Control& u) {
+  if (!u.allFinite()) return false;
+  const Control slack = kControlBoundRelativeTolerance * bounds.lower.cwiseAbs().cwiseMax(bounds.upper.cwiseAbs());
+  return ((u.array() >= bounds.lower.array() - slack.array()) && (u.array() <= bounds.upper.array() + slack.array())).all();
+}
+
+// Angles are periodic: a recorded yaw of -3.1477 is the state at 3.1355.
+State wrapped(const System& system, State x) {
+  for (int i : system.angleIndices()) x[i] = wrapAngle(x[i]);
+  return x;
 }
 
 struct Failure {
@@ -91,10 +106,11 @@ class SolutionChecker {
       return Failure{index, -1, fmt::format("control has {} components, {} has {}", s.control.size(), system_.name(),
                                         system_.controlDim())};
     }
-    if (!system_.controlInBounds(s.control)) {
+    if (!controlWithinBounds(system_.controlBounds(), s.control)) {
       const ControlBounds& b = system_.controlBounds();
-      return Failure{index, -1, fmt::format("control {} outside the bounds [{}, {}]", formatVector(s.control),
-                                        formatVector(b.lower), formatVector(b.upper))};
+      return Failure{index, -1, fmt::format("control {} outside the bounds [{}, {}] (relative tolerance {:g})",
+                                        formatVector(s.control), formatVector(b.lower), formatVector(b.upper),
+                                        kControlBoundRelativeTolerance)};
     }
     if (s.end.size() != system_.stateDim()) {
       return Failure{index, -1, fmt::format("end has {} components, {} has {}", s.end.size(), system_.name(),
@@ -112,7 +128,8 @@ class SolutionChecker {
   }
 
   // Step 0 is the state the segment starts from, step k the state after k integration steps.
-  std::optional<Failure> checkState(const State& x, int segment, int step) {
+  std::optional<Failure> checkState(const State& recorded, int segment, int step) {
+    const State x = wrapped(system_, recorded);
     if (!system_.stateInBounds(x)) {
       return Failure{segment, step, fmt::format("state {} out of the state bounds", formatVector(x))};
     }
@@ -150,10 +167,10 @@ class SolutionChecker {
   std::optional<Failure> checkGoal() const {
     const bool empty = solution_.segments.empty();
     const State& last = empty ? solution_.start : solution_.segments.back().end;
-    if (scenario_.goal.contains(last)) return std::nullopt;
+    if (scenario_.goal.contains(wrapped(system_, last))) return std::nullopt;
     return Failure{static_cast<int>(solution_.segments.size()) - 1, -1,
-                   fmt::format("end {} is not in the goal region around {}", formatVector(last),
-                               formatVector(scenario_.goal.goal))};
+                   fmt::format("end {} is not in the goal region around {} ({})", formatVector(last),
+                               formatVector(scenario_.goal.goal), scenario_.goal.describe())};
   }
 
   std::optional<Failure> checkCost() const {

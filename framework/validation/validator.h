@@ -22,10 +22,12 @@ inline constexpr double kEndStateTolerance = 1e-6;
 
 // Checks, first failure wins: solved; system name; start (1e-6) and dt against the scenario's
 // system; every segment's duration (a positive whole number of dt steps), control dimension
-// and bounds; then re-integrates each segment from the previous recorded end, checking state
-// bounds and collision at every step, and the recorded end (kEndStateTolerance, angles
-// wrapped); the last end in the goal region; the recorded cost against the recomputed (x, y)
-// path length (1e-6 relative). Only states at whole steps are checked, never between them.
+// and bounds (5e-6 relative, so a bound written with 6 significant digits passes); then
+// re-integrates each segment from the previous recorded end, checking state bounds (angles
+// taken modulo 2 pi) and collision at every step, and the recorded end (kEndStateTolerance,
+// angles wrapped); the last end in the goal region (GoalRegion::contains, the planners' own
+// test); the recorded cost against the recomputed (x, y) path length (1e-6 relative). Only
+// states at whole steps are checked, never between them.
 ValidationReport validateSolution(const Scenario& scenario, const Solution& solution);
 
 }  // namespace bboe

@@ -107,8 +107,8 @@ class ScenarioGoal : public ob::GoalSampleableRegion {
     x[1] = goal_.goal[1] + radius * std::sin(direction);
     if (goal_.yaw_tolerance >= 0.0)
       x[2] = wrapAngle(goal_.goal[2] + rng_.uniformReal(-goal_.yaw_tolerance, goal_.yaw_tolerance));
-    // A ball in the system's distance also holds the goal's other components (its speeds).
-    if (goal_.distance_metric) {
+    // A whole-state ball or component tolerances also hold the goal's other components.
+    if (goal_.constrainsBeyondPose()) {
       for (Eigen::Index i = 3; i < x.size(); ++i) x[i] = goal_.goal[i];  // after (x, y, yaw)
     }
     toOmpl(space, x, state);

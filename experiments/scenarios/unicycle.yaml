@@ -28,4 +28,4 @@ robots:
   - type: unicycle
     start: [2, 2, 0, 0, 0]
     goal: [17, 16, 0, 0, 0]
-goal_tolerance: {position: 0.5}
+goal_tolerance: {position: 0.5, state: {v: 0.05, w: 0.05}}  # at rest: |v| <= 0.05 m/s, |w| <= 0.05 rad/s

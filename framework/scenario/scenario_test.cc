@@ -332,3 +332,36 @@ TEST(ScenarioLoad, MissingFileNamesThePath) {
 
 }  // namespace
 }  // namespace bboe
+
+namespace bboe {
+namespace {
+
+TEST(ScenarioParse, StateTolerancesHoldTheNamedComponents) {
+  const Scenario s = loadScenario(shipped("unicycle"), builtinSystems());
+  ASSERT_EQ(s.goal.components.size(), 2u);
+  State x = s.goal.goal;
+  EXPECT_TRUE(s.goal.contains(x));
+  x[3] = 0.06;  // still moving at 0.06 m/s: not at rest
+  EXPECT_FALSE(s.goal.contains(x));
+  x[3] = -0.05;
+  x[4] = 0.05;
+  EXPECT_TRUE(s.goal.contains(x));
+  const Scenario again = parseScenario(scenarioToYaml(s), "written.yaml", builtinSystems());
+  EXPECT_EQ(again.goal.components.size(), 2u);
+  EXPECT_FALSE(again.goal.contains(State(State::Zero(5))));
+  const std::string head = scenarioToYaml(s).substr(0, scenarioToYaml(s).find("goal_tolerance"));
+  for (const auto& [bad, field] : {std::pair{"{state: {speed: 0.1}}", "goal_tolerance.state.speed"},
+                                   std::pair{"{state: {v: -1}}", "goal_tolerance.state.v"},
+                                   std::pair{"{state: {yaw: 0.1}}", "goal_tolerance.state.yaw"},
+                                   std::pair{"{distance: 0.5, dynobench: 0.03}", "goal_tolerance.dynobench"}}) {
+    try {
+      parseScenario(head + "goal_tolerance: " + bad + "\n", "bad.yaml", builtinSystems());
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << bad;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bboe

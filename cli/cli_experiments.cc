@@ -19,6 +19,7 @@ struct ExperimentArguments {
   std::string out;
   std::string ompl_log;
   std::string dynobench_out;
+  std::vector<std::string> report_dirs;
 };
 
 int runSweepCommand(const ExperimentArguments& args, const CliContext& ctx) {
@@ -58,9 +59,9 @@ void addExperimentCommands(CLI::App& app, CliContext& ctx) {
   }));
 
   CLI::App* report = app.add_subcommand("report", "Figures, tables and the paper-claims check of a sweep (matplotlib)");
-  report->add_option("dir", args->results_dir, "Results folder of `bboe sweep`")->required();
+  report->add_option("dirs", args->report_dirs, "Results folders of `bboe sweep` (one report over all of them)")->required();
   report->add_option("--out", args->out, "Folder for the figures, tables and summary")->required();
-  report->callback(guarded(ctx, [args] { return runReport(args->results_dir, args->out); }));
+  report->callback(guarded(ctx, [args] { return runReport(args->report_dirs, args->out); }));
 }
 
 }  // namespace bboe

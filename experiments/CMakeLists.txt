@@ -28,3 +28,6 @@ add_test(NAME OfficialTiers.GeneratorMatchesTheGoldenWorldAndTheCommittedFiles
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/generate_tiers_test.py)
 add_test(NAME OfficialBenchmark.SideBySideTableFromRuns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/side_by_side_test.py)
+# The claims check and the report's data layer (scipy and pytest from Debian's packages).
+add_test(NAME Report.ClaimsVerdictsAndResultsData
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.py)

@@ -4,12 +4,15 @@
 // source tree this executable was built from (compile definition BBOE_REPORT_SCRIPT).
 
 #include <string>
+#include <vector>
 
 namespace bboe {
 
 std::string reportScriptPath();
 
 // Returns the script's exit status; its output goes straight to ours.
-int runReport(const std::string& results_dir, const std::string& out_dir);
+// Several results folders make one report (the claims need the main results, the ablations and
+// the official rerun together).
+int runReport(const std::vector<std::string>& results_dirs, const std::string& out_dir);
 
 }  // namespace bboe

@@ -231,6 +231,31 @@ TEST_F(SweepEndToEnd, ReportDrawsEveryFigureForTheDataPresent) {
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
     EXPECT_GT(fs::file_size(out / file), 0u) << file;
   }
+  for (const char* group : {"easy", "unicycle"}) {
+    for (const char* kind : {"success", "distributions"}) {
+      EXPECT_GT(fs::file_size(out / fmt::format("{}_{}.png", kind, group)), 0u) << kind << " " << group;
+    }
+  }
+  std::ifstream in(out / "summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Two trials per arm: below the stated minimum, so nothing is confirmed from them.
+  EXPECT_EQ(summary.find("**confirmed**"), std::string::npos);
+  EXPECT_NE(summary.find("inconclusive"), std::string::npos);
+}
+
+// A manifest without the paper's planner set still gets its figures: success against time and
+// the distributions, per scenario.
+TEST_F(SweepEndToEnd, ReportDrawsFiguresForAnyManifest) {
+  const fs::path manifest = writeManifest(
+      "pair", fmt::format("name: pair\nscenarios: [{}easy.yaml]\nplanners:\n  - {{name: bboe_uni, params: {{k_bias: 0.85}}}}\n"
+                          "  - {{name: gbrrt}}\ntrials: 2\ntime_limit_s: 30\nmax_iterations: 300\nseed: 5\n",
+                          kScenarios));
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", (kWork / "pair").string()}), 0);
+  const fs::path out = kWork / "pair_report";
+  ASSERT_EQ(bboe({"report", (kWork / "pair").string(), "--out", out.string()}), 0);
+  for (const char* file : {"success_easy.png", "distributions_easy.png", "summary.md", "tables.md"}) {
+    EXPECT_GT(fs::file_size(out / file), 0u) << file;
+  }
 }
 
 }  // namespace

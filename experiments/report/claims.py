@@ -1,120 +1,71 @@
-"""The paper's claims (Sec. IV), each checked against the sweep's numbers. A claim whose data is
-not in this database is reported as not evaluated, never as confirmed."""
+"""The seed paper's claims (Sec. IV), each as a family of tested cells (see verdicts.py). The
+k_bias variants are judged one by one, never as a best-of. Configurations are matched by their
+exact labels, so a claim reads only the manifests it was written for."""
 
-import math
+from verdicts import Claim, compare, rate
 
-from results_data import mean
-
+DIFFICULTIES = ["easy", "medium", "hard", "very_hard"]
 CLUTTERED = ["hard", "very_hard"]
+K = ["0.75", "0.85", "0.95"]
+PAPER = "seed paper"
 
 
-def _time(s):
-    """Mean time over solved runs; a configuration that solved nothing is slower than any other."""
-    return mean(s.times) if s.times else math.inf
+def bboe(k):
+    return f"bboe[k_bias={k}]"
 
 
-def _fmt(config, s):
-    return f"{config}: {100 * s.success:.0f} % ({s.solved}/{s.runs}), {_time(s):.2f} s"
+def cells_vs(arms, groups, metric, a_labels, b_labels, factor=1.0):
+    return [compare(g, metric, arms.get((g, a)), arms.get((g, b)), factor)
+            for g in groups for a in a_labels for b in b_labels if a != b]
 
 
-def _configs_of(summaries, group, planner):
-    return {c: s for (g, c), s in summaries.items() if g == group and c.split("[")[0] == planner}
-
-
-def _param(config, key):
-    """A parameter's value from a label such as bboe[N=500,k_bias=0.85]."""
-    if "[" not in config:
-        return None
-    for item in config[config.index("[") + 1:-1].split(","):
-        k, _, v = item.partition("=")
-        if k == key:
-            return float(v)
-    return None
-
-
-def success_order(summaries):
-    bboe, gbrrt, rrt = (_configs_of(summaries, "very_hard", p) for p in ("bboe", "gbrrt", "rrt"))
-    if not (bboe and gbrrt and rrt):
-        return None, "needs bboe, gbrrt and rrt on very_hard"
-    best = max(bboe.items(), key=lambda kv: kv[1].success)
-    g, r = next(iter(gbrrt.values())), next(iter(rrt.values()))
-    ok = best[1].success >= g.success >= r.success
-    return ok, f"best BBoE {_fmt(*best)}; {_fmt('gbrrt', g)}; {_fmt('rrt', r)}"
-
-
-def bboe_fastest(summaries):
-    groups = sorted({g for (g, _) in summaries})
-    lines, verdicts = [], []
-    for g in groups:
-        bboe = _configs_of(summaries, g, "bboe")
-        peers = {**_configs_of(summaries, g, "gbrrt"), **_configs_of(summaries, g, "rrt")}
-        if not bboe or not peers:
-            continue
-        fastest_peer = min(_time(s) for s in peers.values())
-        slowest_bboe = max(bboe.items(), key=lambda kv: _time(kv[1]))
-        ok = _time(slowest_bboe[1]) < fastest_peer
-        verdicts.append(ok)
-        lines.append(f"{g}: slowest BBoE {_fmt(*slowest_bboe)} vs fastest of GBRRT/RRT {fastest_peer:.2f} s "
-                     f"({'yes' if ok else 'no'})")
-    if not verdicts:
-        return None, "needs bboe and gbrrt or rrt on a common scenario"
-    return all(verdicts), "; ".join(lines)
-
-
-def n_500_beats_100(summaries):
-    lines, verdicts = [], []
-    for g in CLUTTERED:
-        by_n = {_param(c, "N"): s for c, s in _configs_of(summaries, g, "bboe").items()}
-        if 100 not in by_n or 500 not in by_n:
-            continue
-        a, b = by_n[500], by_n[100]
-        ok = a.success > b.success or (a.success == b.success and _time(a) < _time(b))
-        verdicts.append(ok)
-        lines.append(f"{g}: {_fmt('N=500', a)} vs {_fmt('N=100', b)} ({'yes' if ok else 'no'})")
-    if not verdicts:
-        return None, "needs bboe with N=100 and N=500 on hard or very_hard"
-    return all(verdicts), "; ".join(lines)
-
-
-def k_bias_085_balanced(summaries):
-    by_k = {_param(c, "k_bias"): (c, s) for c, s in _configs_of(summaries, "very_hard", "bboe").items() if _param(c, "N") is None}
-    if 0.85 not in by_k or len(by_k) < 2:
-        return None, "needs bboe at k_bias 0.85 and another k_bias on very_hard"
-    # Most balanced: the highest success, ties broken by the shorter mean time.
-    best = max(by_k.values(), key=lambda cs: (cs[1].success, -_time(cs[1])))
-    return best[0] == by_k[0.85][0], "; ".join(_fmt(c, s) for c, s in sorted(by_k.values()))
-
-
-RARE_SUCCESS = 0.25
-
-
-def no_strategy_rare(summaries):
-    runs = solved = 0
-    lines = []
-    for (g, c), s in sorted(summaries.items()):
-        if c.split("[")[0] in ("bboe_no_strategy", "bboe_uni_no_strategy"):
-            runs += s.runs
-            solved += s.solved
-            lines.append(f"{g}/{_fmt(c, s)}")
-    if runs == 0:
-        return None, "needs bboe_no_strategy or bboe_uni_no_strategy"
-    return solved / runs <= RARE_SUCCESS, f"overall {solved}/{runs} solved (threshold {100 * RARE_SUCCESS:.0f} %): " + "; ".join(lines)
-
-
-CLAIMS = [
-    ("BBoE's success >= GBRRT's >= RRT's on very_hard", success_order),
-    ("BBoE (every k_bias) faster than GBRRT and RRT on every scenario", bboe_fastest),
-    ("N = 500 better than N = 100 in clutter (higher success, or equal success and faster)", n_500_beats_100),
-    ("k_bias 0.85 the most balanced on very_hard (highest success, ties by time)", k_bias_085_balanced),
-    (f"the no-strategy ablations rarely succeed (<= {100 * RARE_SUCCESS:.0f} % of runs)", no_strategy_rare),
-]
-
-
-def claims_markdown(summaries):
-    lines = ["# The paper's claims against these results", "",
-             "Times are means over solved runs; a configuration that solved nothing counts as slowest.", ""]
-    for text, check in CLAIMS:
-        ok, evidence = check(summaries)
-        verdict = "not evaluated" if ok is None else ("**confirmed**" if ok else "**not confirmed**")
-        lines.append(f"- {text}: {verdict}. {evidence}.")
-    return "\n".join(lines) + "\n"
+def paper_claims(arms):
+    """arms: {(group, config label): Arm}."""
+    every_k = [bboe(k) for k in K]
+    n = {v: f"bboe[N={v},k_bias=0.85]" for v in (100, 500, 1000)}
+    claim = lambda where, text, cells: Claim(f"{PAPER}, {where}", text, cells)
+    return [
+        claim("Fig. 5 caption", "BBoE (each k_bias) has a higher success rate than RRT and GBRRT, on every difficulty",
+              cells_vs(arms, DIFFICULTIES, "success", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption", "BBoE (each k_bias) finds solutions faster than RRT and GBRRT, on every difficulty",
+              cells_vs(arms, DIFFICULTIES, "time", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption; Sec. IV-B1", "BBoE's paths are cheaper than GBRRT's and RRT's with little clutter (easy, medium)",
+              cells_vs(arms, ["easy", "medium"], "cost", every_k, ["gbrrt", "rrt"])),
+        claim("Sec. IV-B1", "RRT* finds lower-cost solutions than BBoE (easy, medium)",
+              cells_vs(arms, ["easy", "medium"], "cost", ["rrt_star[continue_after_first=true]"], every_k)),
+        claim("Sec. IV-B1", "RRT* is slower than RRT to its first solution (easy, medium)",
+              cells_vs(arms, ["easy", "medium"], "time", ["rrt"], ["rrt_star[continue_after_first=true]"])),
+        claim("Sec. IV-B1, B2", "BBoE 95 % is the fastest BBoE variant on easy, medium and hard",
+              cells_vs(arms, ["easy", "medium", "hard"], "time", [bboe("0.95")], [bboe("0.75"), bboe("0.85")])),
+        claim("Sec. IV-B3", "On very hard, BBoE 85 % succeeds more often than GBRRT and RRT (paper: 1.5x and 3x)",
+              cells_vs(arms, ["very_hard"], "success", [bboe("0.85")], ["gbrrt", "rrt"])),
+        claim("Sec. IV-B3", "On very hard, BBoE 85 % succeeds more often than BBoE 95 % (paper: 90 % against 50 %)",
+              cells_vs(arms, ["very_hard"], "success", [bboe("0.85")], [bboe("0.95")])),
+        claim("Sec. IV-B3", "On very hard, BBoE 75 % is slower than BBoE 85 %",
+              cells_vs(arms, ["very_hard"], "time", [bboe("0.85")], [bboe("0.75")])),
+        claim("Sec. IV-B3", "On very hard, BBoE 85 % has the cheapest paths",
+              cells_vs(arms, ["very_hard"], "cost", [bboe("0.85")], [bboe("0.75"), bboe("0.95"), "gbrrt", "rrt",
+                                                                      "rrt_star[continue_after_first=true]"])),
+        claim("Sec. IV-B4", "On the unicycle, every BBoE variant is about 4x faster than RRT and GBRRT",
+              cells_vs(arms, ["unicycle"], "time", every_k, ["gbrrt", "rrt"], factor=4.0)),
+        claim("Sec. IV-B5", "On the car with trailer, every BBoE variant is about 3x faster than GBRRT",
+              cells_vs(arms, ["car_with_trailer"], "time", every_k, ["gbrrt"], factor=3.0)),
+        claim("Sec. IV-B5", "On the car with trailer, every BBoE variant is about 7x faster than RRT",
+              cells_vs(arms, ["car_with_trailer"], "time", every_k, ["rrt"], factor=7.0)),
+        claim("Sec. IV-B5", "On the car with trailer, BBoE succeeds more often than RRT and RRT* (which miss 100 %)",
+              cells_vs(arms, ["car_with_trailer"], "success", every_k, ["rrt", "rrt_star[continue_after_first=true]"])),
+        claim("Sec. IV-C", "Unidirectional BBoE with the strategy is faster than RRT and GBRRT",
+              cells_vs(arms, DIFFICULTIES, "time", [f"bboe_uni[k_bias={k}]" for k in K], ["gbrrt", "rrt"])),
+        claim("Sec. IV-C", "Without the strategy, bidirectional BBoE succeeds less often than BBoE",
+              cells_vs(arms, DIFFICULTIES, "success", every_k, ["bboe_no_strategy"])),
+        claim("Sec. IV-C", "Without the strategy, unidirectional BBoE solves (almost) nothing: success below 5 %",
+              [rate(g, arms.get((g, "bboe_uni_no_strategy")), 0.05) for g in DIFFICULTIES]),
+        claim("Sec. IV-C, Table I", "In clutter, N = 500 succeeds more often than N = 100",
+              cells_vs(arms, CLUTTERED, "success", [n[500]], [n[100]])),
+        claim("Sec. IV-C, Table I", "In clutter, N = 500 is faster than N = 100",
+              cells_vs(arms, CLUTTERED, "time", [n[500]], [n[100]])),
+        claim("Sec. IV-C, Table I", "In clutter, N = 1000 is faster than N = 100",
+              cells_vs(arms, CLUTTERED, "time", [n[1000]], [n[100]])),
+        claim("Sec. IV-C, Table I", "In clutter, N = 500 is faster than N = 1000 (the sweet spot)",
+              cells_vs(arms, CLUTTERED, "time", [n[500]], [n[1000]])),
+    ]

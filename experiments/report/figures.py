@@ -106,3 +106,49 @@ def vehicle_panels(summaries, vehicles, configs, path):
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)
+
+
+def success_over_time(runs, group, configs, path):
+    """Planner Arena's view: the share of runs solved by each time, every budget at once."""
+    import numpy as np
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for i, config in enumerate(configs):
+        mine = [r for r in runs if r.config == config]
+        if not mine:
+            continue
+        times = sorted(r.time for r in mine if r.solved)
+        budget = max(r.time for r in mine)
+        xs = np.concatenate([[0.0], times, [budget]]) if times else np.array([0.0, budget])
+        ys = np.concatenate([[0.0], np.arange(1, len(times) + 1) / len(mine), [len(times) / len(mine)]]) \
+            if times else np.array([0.0, 0.0])
+        ax.step(xs, 100 * ys, where="post", color=f"C{i % 10}", label=f"{config} ({len(times)}/{len(mine)})")
+    ax.set_xscale("log")
+    ax.set_xlabel("time (s), log scale")
+    ax.set_ylabel("runs solved by then (%)")
+    ax.set_ylim(-2, 102)
+    ax.set_title(f"{_label(group)}: success against time")
+    ax.legend(fontsize=6, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def distributions(runs, group, configs, path):
+    """Time and cost of the solved runs per configuration, as box plots with every run shown."""
+    present = [c for c in configs if any(r.config == c for r in runs)]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 1.5 + 0.45 * len(present)), squeeze=False)
+    for ax, metric, xlabel in ((axes[0][0], "time", "time to solution (s), solved runs, log scale"),
+                               (axes[0][1], "cost", "path cost, solved runs")):
+        data = [[getattr(r, metric) for r in runs if r.config == c and r.solved] for c in present]
+        shown = [d if d else [float("nan")] for d in data]
+        ax.boxplot(shown, vert=False, labels=[f"{c} ({len(d)} solved)" for c, d in zip(present, data)], widths=0.6)
+        for i, d in enumerate(data):
+            ax.plot(d, [i + 1] * len(d), "|", color="C0", alpha=0.5)
+        if metric == "time":
+            ax.set_xscale("log")
+        ax.set_xlabel(xlabel)
+        ax.tick_params(axis="y", labelsize=6)
+    fig.suptitle(f"{_label(group)}: time and cost distributions", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)

@@ -1,45 +1,59 @@
 #!/usr/bin/python3
-"""bboe report DIR --out OUTDIR: the paper's figures and tables, and the check of its claims,
-from a sweep's DIR/results.db. Figures are drawn only for the data present:
+"""bboe report DIR [DIR...] --out OUTDIR: figures and tables of one or more sweeps (their
+DIR/results.db, a run repeated across them counted once), and the check of the seed paper's and
+the official Table II's claims. For whatever planners the sweeps hold, per scenario group:
+
+  success_<group>.png                     success against time (Planner Arena's curves)
+  distributions_<group>.png               time and cost of the solved runs
+
+and the paper's figures where their planners are present:
 
   fig5_time_success.png, fig5_cost.png    the four difficulties, main planners (paper Fig. 5)
   fig6_unicycle_car.png                   unicycle / car-with-trailer panels   (paper Fig. 6)
   fig7_ablation_time_success.png,
   fig7_ablation_cost.png                  the ablation planners, with BBoE     (paper Fig. 7)
   tables.md, tables.tex                   Table I and Table II forms, with medians and 95 % CIs
-  summary.md                              the claims, confirmed or not, with the numbers
+  summary.md                              every claim with its verdict, test and numbers
 """
 
 import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "official"))
 
-from claims import claims_markdown  # noqa: E402
-from figures import bubble_chart, cost_chart, vehicle_panels  # noqa: E402
+from claims import paper_claims  # noqa: E402
+from figures import bubble_chart, cost_chart, distributions, success_over_time, vehicle_panels  # noqa: E402
+from verdicts import arms_of, judge, markdown  # noqa: E402
 from results_data import ABLATION_PLANNERS, DIFFICULTIES, VEHICLES, group_of, load_runs, summarise  # noqa: E402
 from tables import grid_table, row_table  # noqa: E402
+from official_claims import official_claims  # noqa: E402
 
 
 def write(path, text):
-    with open(path, "w", encoding="utf-8") as f:
+    """Atomically: a reader never sees half a file, and a killed report leaves the old one."""
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w", encoding="utf-8") as f:
         f.write(text)
+    os.replace(tmp, path)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("results_dir")
+    parser.add_argument("results_dirs", nargs="+")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
-    db = os.path.join(args.results_dir, "results.db")
-    if not os.path.isfile(db):
-        print(f"error: {db}: no results database", file=sys.stderr)
-        return 2
+    dbs = [os.path.join(d, "results.db") for d in args.results_dirs]
+    for db in dbs:
+        if not os.path.isfile(db):
+            print(f"error: {db}: no results database", file=sys.stderr)
+            return 2
     os.makedirs(args.out, exist_ok=True)
-    runs, config_order = load_runs(db)
+    runs, config_order = load_runs(dbs)
     if not runs:
-        print(f"error: {db}: no finished runs yet", file=sys.stderr)
+        print(f"error: {', '.join(dbs)}: no finished runs yet", file=sys.stderr)
         return 1
     summaries = summarise(runs)
     present_groups = {group_of(r.experiment) for r in runs}
@@ -65,7 +79,13 @@ def main():
         figure("fig7_ablation_time_success.png", bubble_chart, summaries, difficulties, ablation_configs, "Ablations: time and success")
         figure("fig7_ablation_cost.png", cost_chart, summaries, difficulties, ablation_configs, "Ablations: solution cost")
 
-    md, tex = [f"# Tables for {args.results_dir}", ""], []
+    for group in sorted(present_groups):
+        in_group = [r for r in runs if group_of(r.experiment) == group]
+        group_configs = [c for c in configs if any(r.config == c for r in in_group)]
+        figure(f"success_{group}.png", success_over_time, in_group, group, group_configs)
+        figure(f"distributions_{group}.png", distributions, in_group, group, group_configs)
+
+    md, tex = [f"# Tables for {', '.join(args.results_dirs)}", ""], []
     if difficulties:
         m, t = grid_table(summaries, difficulties, configs, "Per difficulty (Table I form).")
         md += [m, ""]
@@ -86,8 +106,11 @@ def main():
     written += ["tables.md", "tables.tex"]
 
     figures_md = "\n".join(f"![{name}]({name})" for name in written if name.endswith(".png"))
+    arms = arms_of(runs)
+    claims = judge(paper_claims(arms) + official_claims(runs))
     write(os.path.join(args.out, "summary.md"),
-          claims_markdown(summaries) + f"\n{len(runs)} runs, {sum(r.solved for r in runs)} solved. "
+          markdown(claims, "The seed paper's and the official Table II's claims against these results")
+          + f"\nData: {', '.join(dbs)}: {len(runs)} runs, {sum(r.solved for r in runs)} solved. "
           f"Tables: [tables.md](tables.md), [tables.tex](tables.tex).\n\n{figures_md}\n")
     written.append("summary.md")
     for name in written:

@@ -4,7 +4,8 @@ in Markdown and LaTeX, with medians and 95 % confidence intervals added."""
 
 import math
 
-from results_data import ci95, mean, median, wilson95
+from results_data import mean, median
+from significance import mean_ci95 as ci95, wilson95
 
 
 def _num(x, digits=2):

@@ -1,0 +1,155 @@
+"""pytest cases of the claims check (verdicts.py, significance.py) and of results_data.py."""
+
+import math
+import os
+import sqlite3
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "official"))
+
+from official_claims import official_claims, published_arms  # noqa: E402
+from results_data import group_of, load_runs  # noqa: E402
+from significance import holm, less_p, mean_ci95, wilson95  # noqa: E402
+from verdicts import (CONFIRMED, INCONCLUSIVE, NOT_EVALUATED, NOT_SEPARABLE, REFUTED, Arm, Claim,  # noqa: E402
+                      aggregate, compare, judge, rate)
+
+
+def arm(label, times, budget=10.0):
+    """Runs from times; None is a run unsolved at the budget."""
+    return Arm.of(label, [(t is not None, t if t is not None else budget, 1.0 + (t or 0.0)) for t in times])
+
+
+def verdict_of(cell):
+    return judge([Claim("test", "one cell", [cell])])[0].cells[0].verdict
+
+
+def test_ceiling_is_not_separable():
+    a, b = arm("a", [0.1] * 20), arm("b", [0.2] * 20)
+    assert verdict_of(compare("g", "success", a, b)) == NOT_SEPARABLE
+    none_a, none_b = arm("a", [None] * 20), arm("b", [None] * 20)
+    assert verdict_of(compare("g", "success", none_a, none_b)) == NOT_SEPARABLE
+    assert verdict_of(compare("g", "time", none_a, none_b)) == NOT_SEPARABLE
+
+
+def test_clear_difference_is_confirmed():
+    fast, slow = arm("fast", [0.01 * (i + 1) for i in range(20)]), arm("slow", [1.0 + 0.01 * i for i in range(20)])
+    assert verdict_of(compare("g", "time", fast, slow)) == CONFIRMED
+    good, bad = arm("good", [0.1] * 20), arm("bad", [0.1] * 4 + [None] * 16)
+    assert verdict_of(compare("g", "success", good, bad)) == CONFIRMED
+
+
+def test_reversed_difference_is_refuted():
+    fast, slow = arm("fast", [0.01 * (i + 1) for i in range(20)]), arm("slow", [1.0 + 0.01 * i for i in range(20)])
+    assert verdict_of(compare("g", "time", slow, fast)) == REFUTED
+    good, bad = arm("good", [0.1] * 20), arm("bad", [0.1] * 4 + [None] * 16)
+    assert verdict_of(compare("g", "success", bad, good)) == REFUTED
+
+
+def test_small_samples_and_overlaps_are_inconclusive():
+    # The 2-trial sweep that once "confirmed" BBoE faster than GBRRT from 0.05 s against 0.06 s.
+    assert verdict_of(compare("g", "time", arm("bboe", [0.05, 0.05]), arm("gbrrt", [0.06, 0.06]))) == INCONCLUSIVE
+    mixed_a = arm("a", [0.1, 0.3, 0.5, 0.7, 0.9] * 4)
+    mixed_b = arm("b", [0.2, 0.4, 0.6, 0.8, 1.0] * 4)
+    assert verdict_of(compare("g", "time", mixed_a, mixed_b)) == INCONCLUSIVE
+
+
+def test_failures_count_as_slowest_not_as_missing():
+    # a solves 5 of 20, each fast; b solves all 20, each slower. Over solved runs alone a would
+    # look faster; censored at the budget, it is the slower one.
+    a = arm("a", [0.01] * 5 + [None] * 15)
+    b = arm("b", [0.5] * 20)
+    assert verdict_of(compare("g", "time", a, b)) == REFUTED
+
+
+def test_speed_up_factor_is_tested_as_stated():
+    a = arm("a", [0.1 + 0.001 * i for i in range(20)])
+    b = arm("b", [0.2 + 0.001 * i for i in range(20)])
+    assert verdict_of(compare("g", "time", a, b, factor=1.0)) == CONFIRMED
+    assert verdict_of(compare("g", "time", a, b, factor=4.0)) == REFUTED  # 2x, not 4x
+
+
+def test_rate_threshold():
+    assert verdict_of(rate("g", arm("none", [None] * 100), 0.05)) == CONFIRMED
+    assert verdict_of(rate("g", arm("none", [None] * 20), 0.05)) == INCONCLUSIVE  # 0/20 cannot show < 5 %
+    assert verdict_of(rate("g", arm("all", [0.1] * 20), 0.05)) == REFUTED
+
+
+def test_missing_data_is_not_evaluated_and_claims_aggregate():
+    assert compare("g", "time", None, arm("b", [0.1] * 20)).status == NOT_EVALUATED
+    assert aggregate([CONFIRMED, NOT_SEPARABLE]) == CONFIRMED
+    assert aggregate([CONFIRMED, REFUTED]) == REFUTED
+    assert aggregate([CONFIRMED, INCONCLUSIVE]) == INCONCLUSIVE
+    assert aggregate([NOT_SEPARABLE, NOT_EVALUATED]) == NOT_SEPARABLE
+    assert aggregate([NOT_EVALUATED]) == NOT_EVALUATED
+
+
+def test_holm_against_a_worked_example():
+    # Holm (1979): p = 0.01, 0.04, 0.03, 0.005 -> 0.03, 0.06, 0.06, 0.02.
+    assert holm([0.01, 0.04, 0.03, 0.005]) == pytest.approx([0.03, 0.06, 0.06, 0.02])
+    many = [compare("g", "time", arm("fast", [0.01 * (i + 1) for i in range(10)]),
+                    arm("slow", [0.055 + 0.01 * i for i in range(10)])) for _ in range(200)]
+    alone = verdict_of(compare("g", "time", arm("fast", [0.01 * (i + 1) for i in range(10)]),
+                               arm("slow", [0.055 + 0.01 * i for i in range(10)])))
+    together = judge([Claim("test", "200 cells", many)])[0].cells[0].verdict
+    assert alone == CONFIRMED and together == INCONCLUSIVE  # the correction costs power, as it should
+
+
+def test_intervals_match_known_values():
+    low, high = wilson95(8, 10)  # Wilson (1927) score interval: 0.490, 0.943
+    assert low == pytest.approx(0.4902, abs=1e-3) and high == pytest.approx(0.9433, abs=1e-3)
+    assert mean_ci95([1.0, 2.0, 3.0]) == pytest.approx(2.4841, abs=1e-3)  # t(0.975, 2) * 1 / sqrt(3)
+    assert math.isnan(mean_ci95([1.0]))
+    assert less_p([math.inf] * 5, [math.inf] * 5) == 1.0
+
+
+def make_db(path, rows):
+    con = sqlite3.connect(path)
+    con.executescript("""
+        CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT);
+        CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name TEXT, settings TEXT);
+        CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, time REAL,
+                           solved BOOLEAN, time_to_first_solution REAL, cost REAL, seed VARCHAR(24));""")
+    for i, (experiment, config, solved, time, cost, seed) in enumerate(rows):
+        con.execute("INSERT OR IGNORE INTO experiments (name) VALUES (?)", (experiment,))
+        con.execute("INSERT INTO plannerConfigs (name, settings) SELECT ?, '{}' WHERE NOT EXISTS "
+                    "(SELECT 1 FROM plannerConfigs WHERE name = ?)", (config, config))
+        e = con.execute("SELECT id FROM experiments WHERE name = ?", (experiment,)).fetchone()[0]
+        p = con.execute("SELECT id FROM plannerConfigs WHERE name = ?", (config,)).fetchone()[0]
+        con.execute("INSERT INTO runs (experimentid, plannerid, time, solved, time_to_first_solution, cost, seed) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?)", (e, p, 10.0 if not solved else time + 5, solved, time, cost, seed))
+    con.commit()
+    con.close()
+
+
+def test_load_runs_merges_databases_and_counts_a_repeated_run_once(tmp_path):
+    a, b = str(tmp_path / "a.db"), str(tmp_path / "b.db")
+    make_db(a, [("hard", "bboe[k_bias=0.85]", 1, 0.2, 50.0, "1"), ("hard", "gbrrt", 0, None, None, "1")])
+    make_db(b, [("hard", "bboe[k_bias=0.85]", 1, 0.2, 50.0, "1"), ("hard", "bboe[k_bias=0.85]", 1, 0.3, 51.0, "2")])
+    runs, order = load_runs([a, b])
+    assert order == ["bboe[k_bias=0.85]", "gbrrt"]
+    assert len(runs) == 3
+    unsolved = [r for r in runs if r.config == "gbrrt"][0]
+    assert unsolved.time == 10.0 and unsolved.cost is None  # the wall time spent, no cost
+    solved = [r for r in runs if r.seed == "2"][0]
+    assert solved.time == 0.3  # the first solution's time, not the anytime run's wall time
+
+
+def test_groups():
+    assert group_of("random_hard_s3_04") == "random_hard"
+    assert group_of("very_hard_47131") == "official_very_hard"
+    assert group_of("very_hard") == "very_hard"
+
+
+def test_official_claims_read_the_published_counts():
+    published = published_arms()
+    assert published[("very_hard", "BBoE")].solved == 50 and published[("very_hard", "BoE")].solved == 9
+    claims = judge(official_claims([]))
+    by_text = {c.text: c for c in claims}
+    success = by_text["BBoE's success rate is the highest in every column (published counts)"]
+    boe = [c for c in success.cells if c.group == "very_hard" and "BoE (published)" in c.evidence.split(";")[1]][0]
+    assert boe.verdict == CONFIRMED  # 50/50 against 9/50
+    assert by_text["BBoE is faster than GBRRT(-MC), the planner it extends, in every column (our rerun)"].verdict \
+        == NOT_EVALUATED  # no runs given

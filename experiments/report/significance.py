@@ -1,0 +1,70 @@
+"""The statistics of the claims check and the tables, all from scipy: one-sided tests, Holm's
+correction, Wilson intervals and Student t intervals.
+
+Censoring: a trial that found no solution within its budget has an unknown time beyond the
+budget, so it ranks as +inf (slower than every solved trial); never are times compared over
+solved runs alone. The same holds for cost: a run without a path ranks behind every path."""
+
+import math
+
+from scipy import stats
+
+ALPHA = 0.05     # one-sided, per claim family, after Holm's correction
+MIN_TRIALS = 10  # per arm; fewer gives "inconclusive (too few trials)"
+
+
+def wilson95(solved, runs):
+    """95 % Wilson score interval of a success rate, as (low, high); nan for no runs."""
+    if runs == 0:
+        return (math.nan, math.nan)
+    ci = stats.binomtest(solved, runs).proportion_ci(confidence_level=0.95, method="wilson")
+    return (ci.low, ci.high)
+
+
+def mean_ci95(values):
+    """Half-width of the 95 % Student t interval of the mean; nan below two values."""
+    n = len(values)
+    if n < 2:
+        return math.nan
+    return stats.t.ppf(0.975, n - 1) * stats.tstd(values) / math.sqrt(n)
+
+
+def censored(values_or_none):
+    """Solved values as they are, unsolved (None) as +inf."""
+    return [math.inf if v is None else v for v in values_or_none]
+
+
+def less_p(a, b):
+    """One-sided Mann-Whitney U p-value for "a tends to be smaller than b" (inf allowed)."""
+    if all(math.isinf(x) for x in a + b):
+        return 1.0
+    # inf ties with inf and ranks above every finite value, as censoring wants.
+    big = 1e300
+    return float(stats.mannwhitneyu([min(x, big) for x in a], [min(x, big) for x in b],
+                                    alternative="less", method="auto").pvalue)
+
+
+def success_greater_p(solved_a, runs_a, solved_b, runs_b):
+    """One-sided Fisher exact p-value for "a's success rate exceeds b's"."""
+    table = [[solved_a, runs_a - solved_a], [solved_b, runs_b - solved_b]]
+    return float(stats.fisher_exact(table, alternative="greater")[1])
+
+
+def rate_below_p(solved, runs, threshold):
+    """One-sided exact binomial p-value for "the success rate is below threshold"."""
+    return float(stats.binomtest(solved, runs, threshold, alternative="less").pvalue)
+
+
+def rate_above_p(solved, runs, threshold):
+    return float(stats.binomtest(solved, runs, threshold, alternative="greater").pvalue)
+
+
+def holm(pvalues):
+    """Holm's step-down adjusted p-values, in the input order."""
+    order = sorted(range(len(pvalues)), key=lambda i: pvalues[i])
+    adjusted = [1.0] * len(pvalues)
+    running = 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (len(pvalues) - rank) * pvalues[i]))
+        adjusted[i] = running
+    return adjusted

@@ -1,0 +1,190 @@
+"""Claims as families of one-sided tests, each cell judged after Holm's correction.
+
+A cell compares two arms (or one arm with a threshold) on one metric:
+  success  Fisher's exact test on solved/unsolved counts;
+  time     Mann-Whitney U on times, unsolved runs ranked as +inf (censored at the budget);
+           "a is f times faster than b" compares f * time(a) with time(b);
+  cost     Mann-Whitney U on path costs, runs without a path ranked as +inf;
+  rate     an exact binomial test of one arm's success rate against a threshold.
+Each cell is tested in both directions at ALPHA. Holm's step-down correction runs across all
+cells of one report, separately for the confirming and the refuting tests. A cell is
+  confirmed       when its confirming test survives the correction;
+  refuted         when the reverse test does;
+  inconclusive    when neither does, or an arm has fewer than MIN_TRIALS runs;
+  not separable   when both arms solved every run, or neither solved any (success), or
+                  neither solved any (time, cost): no test can tell them apart.
+A claim over several cells is refuted when any cell is; confirmed when every separable cell is
+(and one is); not separable when no cell is separable; else inconclusive."""
+
+import math
+from dataclasses import dataclass, field
+
+from significance import ALPHA, MIN_TRIALS, holm, less_p, rate_above_p, rate_below_p, success_greater_p
+from results_data import group_of, median
+
+CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
+    "confirmed", "refuted", "inconclusive", "not separable", "not evaluated")
+
+
+@dataclass
+class Arm:
+    """One configuration's runs on one scenario group: (solved, time, cost) per run; time and
+    cost are None when unsolved. Published data may hold counts only (outcomes None)."""
+    label: str
+    runs: int
+    solved: int
+    times: list = None   # per run, None when unsolved
+    costs: list = None
+
+    @classmethod
+    def of(cls, label, outcomes):
+        outcomes = list(outcomes)
+        return cls(label, len(outcomes), sum(1 for s, _, _ in outcomes if s),
+                   [t if s else None for s, t, _ in outcomes], [c if s else None for s, _, c in outcomes])
+
+    def describe(self):
+        rate = f"{self.solved}/{self.runs}"
+        if self.times is None:
+            return f"{self.label} {rate}"
+        solved_times = [t for t in self.times if t is not None]
+        solved_costs = [c for c in self.costs if c is not None]
+        t = f", median time {median(solved_times):.3g} s" if solved_times else ""
+        c = f", median cost {median(solved_costs):.3g}" if solved_costs else ""
+        return f"{self.label} {rate}{t}{c}"
+
+
+@dataclass
+class Cell:
+    group: str
+    metric: str
+    text: str                 # "bboe[k_bias=0.85] faster than gbrrt"
+    evidence: str
+    p_confirm: float = math.nan
+    p_refute: float = math.nan
+    status: str = ""          # "" when tested; else its verdict before any test
+    verdict: str = ""
+    adjusted: tuple = (math.nan, math.nan)
+
+
+def _too_few(*arms):
+    return any(a.runs < MIN_TRIALS for a in arms)
+
+
+def compare(group, metric, a, b, factor=1.0):
+    """Cell: a better than b on metric (success higher, time or cost lower; time by factor)."""
+    if a is None or b is None:
+        missing = " and ".join(x for x, arm in (("a", a), ("b", b)) if arm is None)
+        return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
+    word = {"success": "higher success than", "time": "faster than", "cost": "cheaper than"}[metric]
+    text = f"{a.label} {word} {b.label}" if factor == 1.0 else f"{a.label} {factor:g}x faster than {b.label}"
+    cell = Cell(group, metric, text, f"{a.describe()}; {b.describe()}")
+    if metric == "success":
+        if (a.solved == a.runs and b.solved == b.runs) or (a.solved == 0 and b.solved == 0):
+            cell.status = NOT_SEPARABLE
+        elif _too_few(a, b):
+            cell.status = INCONCLUSIVE
+        else:
+            cell.p_confirm = success_greater_p(a.solved, a.runs, b.solved, b.runs)
+            cell.p_refute = success_greater_p(b.solved, b.runs, a.solved, a.runs)
+        return cell
+    if a.times is None or b.times is None:
+        cell.status = NOT_EVALUATED
+        cell.evidence += " (no per-trial data)"
+        return cell
+    if a.solved == 0 and b.solved == 0:
+        cell.status = NOT_SEPARABLE
+        return cell
+    if _too_few(a, b):
+        cell.status = INCONCLUSIVE
+        return cell
+    values = (lambda arm: arm.times) if metric == "time" else (lambda arm: arm.costs)
+    xa = [math.inf if v is None else factor * v for v in values(a)]
+    xb = [math.inf if v is None else v for v in values(b)]
+    cell.p_confirm, cell.p_refute = less_p(xa, xb), less_p(xb, xa)
+    return cell
+
+
+def rate(group, a, threshold, below=True):
+    """Cell: a's success rate below (or above) threshold."""
+    if a is None:
+        return Cell(group, "rate", "", "no data", status=NOT_EVALUATED)
+    word = "below" if below else "above"
+    cell = Cell(group, "rate", f"{a.label} success {word} {100 * threshold:.0f} %", a.describe())
+    if a.runs < MIN_TRIALS:
+        cell.status = INCONCLUSIVE
+        return cell
+    low, high = rate_below_p(a.solved, a.runs, threshold), rate_above_p(a.solved, a.runs, threshold)
+    cell.p_confirm, cell.p_refute = (low, high) if below else (high, low)
+    return cell
+
+
+@dataclass
+class Claim:
+    source: str
+    text: str
+    cells: list = field(default_factory=list)
+    verdict: str = ""
+
+
+def judge(claims):
+    """Holm across every tested cell of these claims, then each cell's and claim's verdict."""
+    tested = [c for claim in claims for c in claim.cells if not c.status]
+    confirm = holm([c.p_confirm for c in tested])
+    refute = holm([c.p_refute for c in tested])
+    for c, pc, pr in zip(tested, confirm, refute):
+        c.adjusted = (pc, pr)
+        c.verdict = CONFIRMED if pc < ALPHA else REFUTED if pr < ALPHA else INCONCLUSIVE
+    for claim in claims:
+        for c in claim.cells:
+            if c.status:
+                c.verdict = c.status
+        claim.verdict = aggregate([c.verdict for c in claim.cells])
+    return claims
+
+
+def aggregate(verdicts):
+    evaluated = [v for v in verdicts if v != NOT_EVALUATED]
+    if not evaluated:
+        return NOT_EVALUATED
+    if REFUTED in evaluated:
+        return REFUTED
+    separable = [v for v in evaluated if v != NOT_SEPARABLE]
+    if not separable:
+        return NOT_SEPARABLE
+    if all(v == CONFIRMED for v in separable):
+        return CONFIRMED
+    return INCONCLUSIVE
+
+
+def markdown(claims, title):
+    """The claims with their verdicts, tests and numbers; cells grouped under each claim."""
+    counts = {}
+    for claim in claims:
+        counts[claim.verdict] = counts.get(claim.verdict, 0) + 1
+    order = [CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED]
+    lines = [f"# {title}", "",
+             f"Verdicts: " + ", ".join(f"{counts[v]} {v}" for v in order if v in counts) + ".", "",
+             f"How they are tested: one-sided tests at alpha = {ALPHA}, Holm-corrected across every tested cell "
+             f"of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
+             "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
+             "Each k_bias is judged on its own. A claim is refuted if any cell is, confirmed if every "
+             "separable cell is, not separable if no cell is (all at 100 % or all at 0 %).", ""]
+    for claim in claims:
+        lines.append(f"## {claim.text}: **{claim.verdict}**")
+        lines.append(f"Source: {claim.source}.")
+        lines.append("")
+        lines.append("| scenario | cell | verdict | p (confirm; refute), Holm | numbers |")
+        lines.append("|---|---|---|---|---|")
+        for c in claim.cells:
+            p = "" if c.status else f"{c.adjusted[0]:.3g}; {c.adjusted[1]:.3g}"
+            lines.append(f"| {c.group} | {c.text or '-'} | {c.verdict} | {p} | {c.evidence} |")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def arms_of(runs):
+    """{(group, config label): Arm} of loaded runs (results_data.load_runs)."""
+    outcomes = {}
+    for r in runs:
+        outcomes.setdefault((group_of(r.experiment), r.config), []).append((r.solved, r.time, r.cost))
+    return {key: Arm.of(key[1], values) for key, values in outcomes.items()}

@@ -17,9 +17,12 @@ add_library(bboe_strategies STATIC
   bundle_extender.cc
   monte_carlo_extender.cc
   checked_motion.cc
+  goal_connection/goal_connection.cc
+  goal_connection/goal_connected_planner.cc
   register_builtins.cc
 )
-target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems)
+target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems bboe_solution
+                      PRIVATE Ceres::ceres)
 
 if(BBOE_HAVE_OMPL)
   add_subdirectory(ompl)
@@ -48,4 +51,8 @@ bboe_add_gtest(bboe_rrt_star_test
 
 bboe_add_gtest(bboe_sst_test
   SOURCES search/sst_search_test.cc
+  LIBS bboe_strategies bboe_validation)
+
+bboe_add_gtest(bboe_goal_connection_test
+  SOURCES goal_connection/goal_connection_test.cc
   LIBS bboe_strategies bboe_validation)

@@ -5,6 +5,7 @@
 #include "strategies/monte_carlo_extender.h"
 #include "strategies/search/best_first_search.h"
 #include "strategies/search/rrt_star_search.h"
+#include "strategies/goal_connection/goal_connected_planner.h"
 #include "strategies/search/sst_search.h"
 #include "strategies/search/tree_search.h"
 #ifdef BBOE_HAVE_OMPL
@@ -74,6 +75,12 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   r.add({"sst_eb", "SST whose propagations take (control, duration) from random near bundle edges (the official SST-EB)",
          [] { return makeSstSearch("sst_eb", makeMonteCarloExtenderFactory(ControlSource::kBundle)); }});
   r.add({"rrt_star", "kinodynamic RRT* over goal-biased Monte-Carlo RRT: choose-parent and rewire by propagations that end within connect_tolerance", [] { return makeRrtStarSearch("rrt_star", makeMonteCarloExtenderFactory()); }});
+  // The labelled goal-connection step, for tight whole-state goals such as dynobench's.
+  for (const std::string base : {"bboe", "bboe_official", "gbrrt", "rrt", "sst"}) {
+    const auto make = r.find(base)->make;  // by value: the registry may be moved
+    r.add({base + "+connect", base + " toward a relaxed goal (relaxed_radius), then a Ceres goal-connection step to the exact goal",
+           [make, name = base + "+connect"] { return makeGoalConnected(name, make()); }});
+  }
 }
 
 const PlannerRegistry& builtinPlanners() {

@@ -2,6 +2,7 @@
 add_library(bboe_solution STATIC
   solution.cc
   dynobench_trajectory.cc
+  solution_steps.cc
   atomic_file.cc
 )
 target_link_libraries(bboe_solution PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen bboe_systems yaml-cpp)

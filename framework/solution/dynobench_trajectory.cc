@@ -64,28 +64,8 @@ DynobenchTrajectory loadDynobenchTrajectory(const std::string& path, const Syste
 }
 
 Solution solutionFromDynobench(const DynobenchTrajectory& trajectory, const System& system, const std::string& scenario) {
-  Solution s;
-  s.scenario = scenario;
-  s.system = system.name();
+  Solution s = solutionFromControls(trajectory.states.front(), trajectory.actions, system, scenario);
   s.planner_name = "dynobench import";
-  s.solved = true;
-  s.dt = system.dt();
-  s.start = trajectory.states.front();
-  for (int i : system.angleIndices()) s.start[i] = wrapAngle(s.start[i]);
-  State x = s.start;
-  for (const Control& u : trajectory.actions) {
-    State next = system.step(x, u);
-    s.cost += System::positionDistance(x, next);
-    x = std::move(next);
-    if (!s.segments.empty() && s.segments.back().control == u) {
-      s.segments.back().duration += system.dt();
-      s.segments.back().end = x;
-    } else {
-      s.segments.push_back({u, system.dt(), x});
-    }
-  }
-  // Durations summed step by step drift in their last bits; the format wants whole steps.
-  for (Segment& segment : s.segments) segment.duration = std::round(segment.duration / system.dt()) * system.dt();
   return s;
 }
 
@@ -93,15 +73,9 @@ std::string dynobenchTrajectoryYaml(const Solution& solution, const System& syst
   YAML::Emitter out;
   out.SetDoublePrecision(12);
   out << YAML::BeginMap;
+  const std::vector<Control> actions = stepControls(solution, system);
   std::vector<State> states{solution.start};
-  std::vector<Control> actions;
-  for (const Segment& segment : solution.segments) {
-    const int steps = static_cast<int>(std::lround(segment.duration / system.dt()));
-    for (int k = 0; k < steps; ++k) {
-      states.push_back(system.step(states.back(), segment.control));
-      actions.push_back(segment.control);
-    }
-  }
+  for (const Control& u : actions) states.push_back(system.step(states.back(), u));
   out << YAML::Key << "cost" << YAML::Value << system.dt() * static_cast<double>(actions.size());
   out << YAML::Key << "num_states" << YAML::Value << states.size();
   out << YAML::Key << "states" << YAML::Value << YAML::BeginSeq;

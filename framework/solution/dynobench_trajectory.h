@@ -5,6 +5,7 @@
 #include <string>
 
 #include "framework/solution/solution.h"
+#include "framework/solution/solution_steps.h"
 #include "systems/system.h"
 
 namespace bboe {
@@ -19,10 +20,9 @@ struct DynobenchTrajectory {
 // naming the file and the field on anything malformed.
 DynobenchTrajectory loadDynobenchTrajectory(const std::string& path, const System& system);
 
-// One segment per run of equal actions, every end re-integrated with `system` from the first
-// recorded state: the file's own states are not trusted, as the validator trusts none.
+// A solution from a dynobench trajectory's first state and actions (solutionFromControls): the
+// file's own states are not trusted, as the validator trusts none.
 Solution solutionFromDynobench(const DynobenchTrajectory& trajectory, const System& system, const std::string& scenario);
-
 // A solution as dynobench writes one: states at every dt, actions, and its cost, the
 // trajectory's duration in seconds.
 std::string dynobenchTrajectoryYaml(const Solution& solution, const System& system);

@@ -1,0 +1,44 @@
+#include "framework/solution/solution_steps.h"
+
+#include <cmath>
+
+#include "framework/core/angles.h"
+
+namespace bboe {
+
+Solution solutionFromControls(const State& start, const std::vector<Control>& controls, const System& system,
+                              const std::string& scenario) {
+  Solution s;
+  s.scenario = scenario;
+  s.system = system.name();
+  s.solved = true;
+  s.dt = system.dt();
+  s.start = start;
+  for (int i : system.angleIndices()) s.start[i] = wrapAngle(s.start[i]);
+  State x = s.start;
+  for (const Control& u : controls) {
+    State next = system.step(x, u);
+    s.cost += System::positionDistance(x, next);
+    x = std::move(next);
+    if (!s.segments.empty() && s.segments.back().control == u) {
+      s.segments.back().duration += system.dt();
+      s.segments.back().end = x;
+    } else {
+      s.segments.push_back({u, system.dt(), x});
+    }
+  }
+  // Durations summed step by step drift in their last bits; the format wants whole steps.
+  for (Segment& segment : s.segments) segment.duration = std::round(segment.duration / system.dt()) * system.dt();
+  return s;
+}
+
+std::vector<Control> stepControls(const Solution& solution, const System& system) {
+  std::vector<Control> controls;
+  for (const Segment& segment : solution.segments) {
+    const long steps = std::lround(segment.duration / system.dt());
+    for (long k = 0; k < steps; ++k) controls.push_back(segment.control);
+  }
+  return controls;
+}
+
+}  // namespace bboe

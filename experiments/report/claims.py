@@ -6,6 +6,9 @@ from verdicts import Claim, compare, rate
 
 DIFFICULTIES = ["easy", "medium", "hard", "very_hard"]
 CLUTTERED = ["hard", "very_hard"]
+# This project's narrow tier (experiments/narrow_tier.yaml): the Fig. 5 claims carried to scenes
+# where success rates can separate.
+NARROW = ["narrow_gap", "narrow_zigzag", "bug_trap", "dead_end_corridor"]
 K = ["0.75", "0.85", "0.95"]
 PAPER = "seed paper"
 
@@ -29,6 +32,10 @@ def paper_claims(arms):
               cells_vs(arms, DIFFICULTIES, "success", every_k, ["gbrrt", "rrt"])),
         claim("Fig. 5 caption", "BBoE (each k_bias) finds solutions faster than RRT and GBRRT, on every difficulty",
               cells_vs(arms, DIFFICULTIES, "time", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption, carried to the narrow tier", "On the narrow tier, BBoE (each k_bias) has a higher success rate than RRT and GBRRT",
+              cells_vs(arms, NARROW, "success", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption, carried to the narrow tier", "On the narrow tier, BBoE (each k_bias) finds solutions faster than RRT and GBRRT",
+              cells_vs(arms, NARROW, "time", every_k, ["gbrrt", "rrt"])),
         claim("Fig. 5 caption; Sec. IV-B1", "BBoE's paths are cheaper than GBRRT's and RRT's with little clutter (easy, medium)",
               cells_vs(arms, ["easy", "medium"], "cost", every_k, ["gbrrt", "rrt"])),
         claim("Sec. IV-B1", "RRT* finds lower-cost solutions than BBoE (easy, medium)",

@@ -28,7 +28,7 @@ from claims import paper_claims  # noqa: E402
 from figures import bubble_chart, cost_chart, distributions, success_over_time, vehicle_panels  # noqa: E402
 from verdicts import arms_of, judge, markdown  # noqa: E402
 from results_data import ABLATION_PLANNERS, DIFFICULTIES, VEHICLES, group_of, load_runs, summarise  # noqa: E402
-from tables import grid_table, row_table  # noqa: E402
+from tables import anytime_table, grid_table, row_table  # noqa: E402
 from official_claims import official_claims  # noqa: E402
 
 
@@ -101,6 +101,9 @@ def main():
         m, t = row_table(summaries, groups, c, caption)
         md += [m, ""]
         tex += [t]
+    anytime = anytime_table(runs, groups)
+    if anytime:
+        md += [anytime, ""]
     write(os.path.join(args.out, "tables.md"), "\n".join(md))
     write(os.path.join(args.out, "tables.tex"), "\n".join(tex))
     written += ["tables.md", "tables.tex"]

@@ -153,3 +153,24 @@ def test_official_claims_read_the_published_counts():
     assert boe.verdict == CONFIRMED  # 50/50 against 9/50
     assert by_text["BBoE is faster than GBRRT(-MC), the planner it extends, in every column (our rerun)"].verdict \
         == NOT_EVALUATED  # no runs given
+
+
+def test_dynobench_table_reads_durations_and_the_reference(tmp_path):
+    import json as json_module
+
+    from dynobench_table import build, load, problem_names, reference
+    assert problem_names()["car-parallel"] == "car1_v0/parallelpark_0"
+    assert reference()["car1_v0/parallelpark_0"]["cost_s"] == "4.1"
+    run_dir = tmp_path / "strict"
+    (run_dir / "solutions").mkdir(parents=True)
+    (run_dir / "solutions" / "a.json").write_text(json_module.dumps({"segments": [{"duration": 1.5}, {"duration": 2.0}]}))
+    make_db(str(run_dir / "results.db"), [("car-parallel", "bboe", 1, 0.4, 3.0, "1"), ("car-parallel", "bboe", 0, None, None, "2")])
+    con = sqlite3.connect(str(run_dir / "results.db"))
+    con.execute("ALTER TABLE runs ADD COLUMN solution_file TEXT")
+    con.execute("UPDATE runs SET solution_file = 'solutions/a.json' WHERE solved = 1")
+    con.commit()
+    con.close()
+    strict = load(str(run_dir))
+    assert strict[("car1_v0/parallelpark_0", "bboe")] == [(True, 0.4, 3.5), (False, 10.0, None)]
+    table = build(strict, {})
+    assert "| car1_v0/parallelpark_0 | bboe | 1/2 | 0.400 | 3.5 | - | - | - | 4.1 | 3.74 |" in table

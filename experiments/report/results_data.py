@@ -20,6 +20,7 @@ class Run:
     time: float  # time to the first solution when solved, else the wall time spent
     cost: float  # None when unsolved; for anytime planners the final cost
     seed: str = ""
+    first_cost: float = None  # anytime planners: the cost of the first solution (progress table)
 
 
 @dataclass
@@ -44,19 +45,30 @@ def load_runs(db_paths):
     for db_path in db_paths:
         con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
         rows = con.execute(
-            "SELECT e.name, p.name, p.settings, r.solved, r.time_to_first_solution, r.time, r.cost, r.seed "
+            "SELECT r.id, e.name, p.name, p.settings, r.solved, r.time_to_first_solution, r.time, r.cost, r.seed "
             "FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
             "ORDER BY r.id").fetchall()
         order += [name for (name,) in con.execute("SELECT name FROM plannerConfigs ORDER BY id") if name not in order]
+        first_costs = _first_costs(con)
         con.close()
-        for experiment, config, settings, solved, first, wall, cost, seed in rows:
+        for run_id, experiment, config, settings, solved, first, wall, cost, seed in rows:
             key = (experiment, config, seed)
             if key in seen:
                 continue
             seen.add(key)
             runs.append(Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
-                            first if (solved and first is not None) else wall, cost if solved else None, seed or ""))
+                            first if (solved and first is not None) else wall, cost if solved else None, seed or "",
+                            first_costs.get(run_id)))
     return runs, order
+
+
+def _first_costs(con):
+    """{run id: cost of its first solution} from the progress table, when the sweep has one."""
+    if not con.execute("SELECT 1 FROM sqlite_master WHERE name = 'progress'").fetchone():
+        return {}
+    rows = con.execute("SELECT runid, best_cost FROM progress p WHERE time = "
+                       "(SELECT MIN(time) FROM progress q WHERE q.runid = p.runid)").fetchall()
+    return dict(rows)
 
 
 def group_of(experiment):

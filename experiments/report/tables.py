@@ -4,7 +4,7 @@ in Markdown and LaTeX, with medians and 95 % confidence intervals added."""
 
 import math
 
-from results_data import mean, median
+from results_data import group_of, mean, median
 from significance import mean_ci95 as ci95, wilson95
 
 
@@ -68,3 +68,21 @@ def row_table(summaries, groups, config, caption):
                    + " \\\\")
     tex += ["\\bottomrule", "\\end{tabular}", f"% {caption}"]
     return "\n".join(md) + "\n", "\n".join(tex) + "\n"
+
+
+def anytime_table(runs, groups):
+    """Anytime planners (those with a progress record): first and final cost per group."""
+    anytime = sorted({r.config for r in runs if r.first_cost is not None})
+    if not anytime:
+        return ""
+    md = ["**Anytime planners: the first solution's cost and the final one at the budget** (medians over solved runs; "
+          "first solution time median).", "", "| scenario | configuration | first cost | final cost | time to first (s) |",
+          "|---|---|---|---|---|"]
+    for g in groups:
+        for config in anytime:
+            mine = [r for r in runs if r.config == config and r.solved and r.first_cost is not None and group_of(r.experiment) == g]
+            if mine:
+                md.append(f"| {g} | {config} | {_num(median([r.first_cost for r in mine]))} | "
+                          f"{_num(median([r.cost for r in mine]))} | {_num(median([r.time for r in mine]), 3)} |")
+    return "\n".join(md) + "\n"
+

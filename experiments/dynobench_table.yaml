@@ -1,0 +1,31 @@
+# The dynobench table (paper/dynobench_table.md): dynobench's nine problems (tests/data/dynobench)
+# under dynobench's own goal test (whole-state distance < 3e-2) and dynamics (Euler at dt), every
+# planner family here with and without the labelled goal-connection step (+connect), 20 seeds,
+# 3 s each. iDb-A*'s reference costs and times are in tests/data/dynobench/reference_solutions.csv.
+# Up to 50 minutes on 2 cores. Run: bboe --threads 2 sweep experiments/dynobench_table.yaml --out results/dynobench_table
+name: dynobench_table
+scenarios:
+  - ../tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml
+  - ../tests/data/dynobench/envs/unicycle1_v0/kink_0.yaml
+  - ../tests/data/dynobench/envs/unicycle1_v0/parallelpark_0.yaml
+  - ../tests/data/dynobench/envs/unicycle2_v0/bugtrap_0.yaml
+  - ../tests/data/dynobench/envs/unicycle2_v0/kink_0.yaml
+  - ../tests/data/dynobench/envs/unicycle2_v0/parallelpark_0.yaml
+  - ../tests/data/dynobench/envs/car1_v0/bugtrap_0.yaml
+  - ../tests/data/dynobench/envs/car1_v0/kink_0.yaml
+  - ../tests/data/dynobench/envs/car1_v0/parallelpark_0.yaml
+planners:
+  - {name: bboe}
+  - {name: bboe+connect}
+  - {name: gbrrt}
+  - {name: gbrrt+connect}
+  - {name: rrt}
+  - {name: rrt+connect}
+  - {name: sst}
+  - {name: sst+connect}
+  - {name: rrt_star}
+  - {name: ompl.sst}
+  - {name: ompl.kpiece1}
+trials: 20
+time_limit_s: 3
+seed: 1

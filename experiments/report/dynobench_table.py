@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""The dynobench table: every planner on dynobench's nine problems beside iDb-A*'s reference.
+
+  dynobench_table.py STRICT_DIR RELAXED_DIR --out FILE.md
+
+STRICT_DIR and RELAXED_DIR are `bboe sweep` folders of experiments/dynobench_table.yaml (dynobench's
+own goal test, distance < 3e-2) and experiments/dynobench_table_relaxed.yaml (distance < 0.3).
+Cost is dynobench's unit, the trajectory's duration in seconds (the sum of the solution's
+segment durations, read from its solution file); times are to the first solution. The
+reference columns are tests/data/dynobench/reference_solutions.csv (iDb-A*'s stored solutions:
+their cost and time stamp, measured on another machine)."""
+
+import argparse
+import csv
+import glob
+import json
+import os
+import sqlite3
+import sys
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from results_data import median  # noqa: E402
+
+DATA = os.path.join(HERE, "..", "..", "tests", "data", "dynobench")
+
+
+def problem_names():
+    """{scenario name: "system/problem"} of the nine problem files."""
+    names = {}
+    for path in sorted(glob.glob(os.path.join(DATA, "envs", "*", "*.yaml"))):
+        with open(path, encoding="utf-8") as f:
+            name = yaml.safe_load(f)["name"]
+        key = f"{os.path.basename(os.path.dirname(path))}/{os.path.splitext(os.path.basename(path))[0]}"
+        names[name] = key
+        names[f"{name}-relaxed"] = key
+    return names
+
+
+def load(results_dir):
+    """{(problem, config): [(solved, time, duration_s or None)]}."""
+    con = sqlite3.connect(f"file:{os.path.join(results_dir, 'results.db')}?mode=ro", uri=True)
+    rows = con.execute("SELECT e.name, p.name, r.solved, r.time_to_first_solution, r.time, r.solution_file "
+                       "FROM runs r JOIN experiments e ON r.experimentid = e.id "
+                       "JOIN plannerConfigs p ON r.plannerid = p.id").fetchall()
+    con.close()
+    names = problem_names()
+    table = {}
+    for experiment, config, solved, first, wall, solution_file in rows:
+        duration = None
+        if solved and solution_file:
+            with open(os.path.join(results_dir, solution_file), encoding="utf-8") as f:
+                duration = sum(s["duration"] for s in json.load(f)["segments"])
+        table.setdefault((names[experiment], config), []).append((bool(solved), first if solved else wall, duration))
+    return table
+
+
+def reference():
+    with open(os.path.join(DATA, "reference_solutions.csv"), encoding="utf-8") as f:
+        rows = [r for r in csv.DictReader(f) if r["planner"] == "idbastar_v0"]
+    return {f"{r['system']}/{r['problem']}": r for r in rows}
+
+
+def cell(runs):
+    if not runs:
+        return "-", "-", "-"
+    solved = [r for r in runs if r[0]]
+    times = [r[1] for r in solved]
+    durations = [r[2] for r in solved if r[2] is not None]
+    return (f"{len(solved)}/{len(runs)}", f"{median(times):.3f}" if times else "-",
+            f"{median(durations):.1f}" if durations else "-")
+
+
+def build(strict, relaxed):
+    ref = reference()
+    problems = sorted({p for p, _ in strict} | {p for p, _ in relaxed})
+    configs = []
+    for _, c in list(strict) + list(relaxed):
+        if c not in configs:
+            configs.append(c)
+    lines = ["| problem | planner | success (3e-2) | median time (s) | median cost (s) | success (0.3) | "
+             "median time (s) | median cost (s) | iDb-A* cost (s) | iDb-A* time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for p in problems:
+        r = ref.get(p, {})
+        ref_time = f"{float(r['time_to_solution_ms']) / 1000:.2f}" if r.get("time_to_solution_ms") else "-"
+        for c in configs:
+            if (p, c) not in strict and (p, c) not in relaxed:
+                continue
+            lines.append(f"| {p} | {c} | " + " | ".join(cell(strict.get((p, c), []))) + " | "
+                         + " | ".join(cell(relaxed.get((p, c), []))) + f" | {r.get('cost_s', '-')} | {ref_time} |")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("strict_dir")
+    parser.add_argument("relaxed_dir")
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args()
+    text = build(load(args.strict_dir), load(args.relaxed_dir))
+    tmp = f"{args.out}.tmp{os.getpid()}"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, args.out)
+    print(args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,25 @@
+# dynobench's unicycle2_v0/kink_0.yaml (tests/data/dynobench/envs, unchanged above the last line) with a
+# relaxed goal: dynobench's whole-state distance below 0.3, ten times its own 3e-2.
+name: unicycle2_v0-kink_0-relaxed
+environment:
+  min: [0.0, 0.0]
+  max: [6.0, 6.0]
+  obstacles:
+    - type: box
+      center: [3.0, 5.2]
+      size: [3.0, 1.6]
+    - type: box
+      center: [3.9, 4.0]
+      size: [1.2, 0.8]
+    - type: box
+      center: [2.1, 3.4]
+      size: [1.2, 0.8]
+    - type: box
+      center: [3.0, 2.0]
+      size: [3.0, 2.0]
+
+robots:
+  - type: unicycle2_v0
+    start: [0.5, 4.0, 1.55, 0, 0] # x,y,theta,v,w
+    goal: [5.5, 4.0, 1.55, 0, 0] # x,y,theta,v,w
+goal_tolerance: {dynobench: 0.3}

@@ -174,3 +174,21 @@ def test_dynobench_table_reads_durations_and_the_reference(tmp_path):
     assert strict[("car1_v0/parallelpark_0", "bboe")] == [(True, 0.4, 3.5), (False, 10.0, None)]
     table = build(strict, {})
     assert "| car1_v0/parallelpark_0 | bboe | 1/2 | 0.400 | 3.5 | - | - | - | 4.1 | 3.74 |" in table
+
+
+def test_first_cost_comes_from_the_progress_records(tmp_path):
+    from tables import anytime_table
+    path = str(tmp_path / "anytime.db")
+    make_db(path, [("hard", "rrt_star[continue_after_first=true]", 1, 0.3, 50.0, "1"), ("hard", "rrt", 1, 0.1, 55.0, "1")])
+    con = sqlite3.connect(path)
+    con.execute("CREATE TABLE progress (runid INTEGER, time REAL, best_cost REAL)")
+    con.executemany("INSERT INTO progress VALUES (?, ?, ?)", [(1, 0.3, 58.0), (1, 4.0, 52.0), (1, 9.0, 50.0)])
+    con.commit()
+    con.close()
+    runs, _ = load_runs(path)
+    star = [r for r in runs if r.planner == "rrt_star"][0]
+    assert star.first_cost == 58.0 and star.cost == 50.0
+    assert [r for r in runs if r.planner == "rrt"][0].first_cost is None
+    table = anytime_table(runs, ["hard"])
+    assert "| hard | rrt_star[continue_after_first=true] | 58.00 | 50.00 | 0.300 |" in table
+    assert "| rrt |" not in table

@@ -1,5 +1,7 @@
 #include "framework/smoothing/input_path.h"
 
+#include "framework/solution/solution_steps.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,13 +30,8 @@ InputPath unrollSolution(const System& system, const Solution& solution) {
   InputPath path;
   path.dt = solution.dt;
   path.states.push_back(solution.start);
-  for (const Segment& s : solution.segments) {
-    const long steps = std::lround(s.duration / solution.dt);
-    for (long k = 0; k < steps; ++k) {
-      path.controls.push_back(s.control);
-      path.states.push_back(system.step(path.states.back(), s.control));
-    }
-  }
+  path.controls = stepControls(solution, system);
+  for (const Control& u : path.controls) path.states.push_back(system.step(path.states.back(), u));
   return path;
 }
 

@@ -1,5 +1,7 @@
 #include "framework/smoothing/smoother.h"
 
+#include "framework/solution/solution_steps.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,24 +25,12 @@ constexpr std::array<double, 5> kAccelerationMargins = {0.95, 0.85, 0.7, 0.5, 0.
 // Float slack when checking the re-integrated accelerations against the limits.
 constexpr double kLimitTolerance = 1e-9;
 
-// Integrates the controls with System::step; equal consecutive controls share a segment.
+// The input's solution with its path replaced by these per-step controls, re-integrated.
 Solution integrate(const System& system, const Solution& input, const std::vector<Control>& controls) {
   Solution out = input;
-  out.segments.clear();
-  out.cost = 0.0;
-  State x = input.start;
-  for (const Control& u : controls) {
-    State next = system.step(x, u);
-    out.cost += System::positionDistance(x, next);
-    x = std::move(next);
-    if (!out.segments.empty() && out.segments.back().control == u) {
-      const long steps = std::lround(out.segments.back().duration / input.dt) + 1;
-      out.segments.back().duration = static_cast<double>(steps) * input.dt;
-      out.segments.back().end = x;
-    } else {
-      out.segments.push_back({u, input.dt, x});
-    }
-  }
+  Solution path = solutionFromControls(input.start, controls, system, input.scenario);
+  out.segments = std::move(path.segments);
+  out.cost = path.cost;
   return out;
 }
 

@@ -5,15 +5,15 @@
 # Up to 50 minutes on 2 cores. Run: bboe --threads 2 sweep experiments/dynobench_table.yaml --out results/dynobench_table
 name: dynobench_table
 scenarios:
-  - ../tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml
-  - ../tests/data/dynobench/envs/unicycle1_v0/kink_0.yaml
-  - ../tests/data/dynobench/envs/unicycle1_v0/parallelpark_0.yaml
-  - ../tests/data/dynobench/envs/unicycle2_v0/bugtrap_0.yaml
-  - ../tests/data/dynobench/envs/unicycle2_v0/kink_0.yaml
-  - ../tests/data/dynobench/envs/unicycle2_v0/parallelpark_0.yaml
-  - ../tests/data/dynobench/envs/car1_v0/bugtrap_0.yaml
-  - ../tests/data/dynobench/envs/car1_v0/kink_0.yaml
-  - ../tests/data/dynobench/envs/car1_v0/parallelpark_0.yaml
+  - {path: ../tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml, label: unicycle1_v0_bugtrap_0}
+  - {path: ../tests/data/dynobench/envs/unicycle1_v0/kink_0.yaml, label: unicycle1_v0_kink_0}
+  - {path: ../tests/data/dynobench/envs/unicycle1_v0/parallelpark_0.yaml, label: unicycle1_v0_parallelpark_0}
+  - {path: ../tests/data/dynobench/envs/unicycle2_v0/bugtrap_0.yaml, label: unicycle2_v0_bugtrap_0}
+  - {path: ../tests/data/dynobench/envs/unicycle2_v0/kink_0.yaml, label: unicycle2_v0_kink_0}
+  - {path: ../tests/data/dynobench/envs/unicycle2_v0/parallelpark_0.yaml, label: unicycle2_v0_parallelpark_0}
+  - {path: ../tests/data/dynobench/envs/car1_v0/bugtrap_0.yaml, label: car1_v0_bugtrap_0}
+  - {path: ../tests/data/dynobench/envs/car1_v0/kink_0.yaml, label: car1_v0_kink_0}
+  - {path: ../tests/data/dynobench/envs/car1_v0/parallelpark_0.yaml, label: car1_v0_parallelpark_0}
 planners:
   - {name: bboe}
   - {name: bboe+connect}

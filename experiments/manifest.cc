@@ -86,24 +86,33 @@ void addRandomFamily(const Node& spec, std::vector<ManifestScenario>& out) {
   }
 }
 
-// A file, given as its path or as {path, trials}: a scenario of its own trial count, as the
-// official benchmark's fixed worlds (50 trials) beside its tiers (10 worlds x 5).
-void addScenarioFile(const Node& path_node, int trials, const std::filesystem::path& base_dir,
+// A file, given as its path or as {path, trials, label}: a scenario of its own trial count, as
+// the official benchmark's fixed worlds (50 trials) beside its tiers (10 worlds x 5), or of its
+// own label, as dynobench's problems (unicycle1_v0/bugtrap_0.yaml beside unicycle2_v0/bugtrap_0.yaml).
+void addScenarioFile(const Node& path_node, int trials, std::string label, const std::filesystem::path& base_dir,
                      std::vector<ManifestScenario>& out) {
   const std::filesystem::path relative = path_node.field().text();
   const std::filesystem::path path = (base_dir / relative).lexically_normal();
   if (!std::filesystem::is_regular_file(path)) path_node.fail("no such scenario file: " + path.string());
-  out.push_back({path.stem().string(), path.string(), "", 0, trials});
+  out.push_back({label.empty() ? path.stem().string() : std::move(label), path.string(), "", 0, trials});
 }
 
 void addScenario(const Node& item, const std::filesystem::path& base_dir, std::vector<ManifestScenario>& out) {
-  if (!item.yaml.IsMap()) return addScenarioFile(item, 0, base_dir, out);
+  if (!item.yaml.IsMap()) return addScenarioFile(item, 0, "", base_dir, out);
   if (item.yaml["random"]) {
     expectOnlyKeys(item, {"random"});
     return addRandomFamily(required(item, "random"), out);
   }
-  expectOnlyKeys(item, {"path", "trials"});
-  addScenarioFile(required(item, "path"), static_cast<int>(integer(required(item, "trials"), 1)), base_dir, out);
+  expectOnlyKeys(item, {"path", "trials", "label"});
+  const int trials = item.yaml["trials"] ? static_cast<int>(integer(required(item, "trials"), 1)) : 0;
+  std::string label;
+  if (item.yaml["label"]) {
+    const Node label_node = required(item, "label");
+    label = label_node.field().text();
+    if (label.empty() || label.find_first_of("/\\ ") != std::string::npos) label_node.fail("a label is a non-empty name without slashes or spaces");
+  }
+  if (!item.yaml["trials"] && label.empty()) item.fail("give trials or label beside path (or the path alone)");
+  addScenarioFile(required(item, "path"), trials, std::move(label), base_dir, out);
 }
 
 std::vector<ManifestScenario> parseScenarios(const Node& node, const std::filesystem::path& base_dir) {

@@ -14,7 +14,7 @@ namespace bboe {
 
 // One scenario of a manifest: a file, or one member of a randomized family.
 struct ManifestScenario {
-  std::string label;  // unique within the manifest: the file's stem, or "random_<difficulty>_s<seed>_<i>"
+  std::string label;  // unique within the manifest: `label`, else the file's stem, or "random_<difficulty>_s<seed>_<i>"
   std::string path;   // absolute or relative to the working directory; empty for random ones
   std::string random_difficulty;
   std::uint64_t random_seed = 0;

@@ -83,6 +83,21 @@ TEST(Manifest, AScenarioMayHaveItsOwnTrialCount) {
   EXPECT_EQ(parse(withLine("scenarios", "scenarios: [scenarios/easy.yaml]")).canonical()["scenarios"][0].count("trials"), 0u);
 }
 
+// dynobench names several problems alike (unicycle1_v0/bugtrap_0, unicycle2_v0/bugtrap_0).
+TEST(Manifest, AScenarioMayHaveItsOwnLabel) {
+  const Manifest m = parse(withLine(
+      "scenarios", "scenarios: [{path: scenarios/easy.yaml, label: easy_again}, scenarios/easy.yaml, {path: scenarios/hard.yaml, label: h, trials: 3}]"));
+  ASSERT_EQ(m.scenarios.size(), 3u);
+  EXPECT_EQ(m.scenarios[0].label, "easy_again");
+  EXPECT_EQ(m.trialsOf(m.scenarios[0]), 2);
+  EXPECT_EQ(m.scenarios[2].label, "h");
+  EXPECT_EQ(m.trialsOf(m.scenarios[2]), 3);
+  expectError(withLine("scenarios", "scenarios: [{path: scenarios/easy.yaml, label: easy}, scenarios/easy.yaml]"), "scenarios",
+              "appears twice");
+  expectError(withLine("scenarios", "scenarios: [{path: scenarios/easy.yaml, label: a/b}]"), "scenarios[0].label", "without slashes");
+  expectError(withLine("scenarios", "scenarios: [{path: scenarios/easy.yaml}]"), "scenarios[0]", "give trials or label");
+}
+
 TEST(Manifest, HashIgnoresLayoutButNotContent) {
   const std::string base = withLine("", "");
   const Manifest a = parse(base);

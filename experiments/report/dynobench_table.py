@@ -12,13 +12,10 @@ their cost and time stamp, measured on another machine)."""
 
 import argparse
 import csv
-import glob
 import json
 import os
 import sqlite3
 import sys
-
-import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -27,16 +24,10 @@ from results_data import median  # noqa: E402
 DATA = os.path.join(HERE, "..", "..", "tests", "data", "dynobench")
 
 
-def problem_names():
-    """{scenario name: "system/problem"} of the nine problem files."""
-    names = {}
-    for path in sorted(glob.glob(os.path.join(DATA, "envs", "*", "*.yaml"))):
-        with open(path, encoding="utf-8") as f:
-            name = yaml.safe_load(f)["name"]
-        key = f"{os.path.basename(os.path.dirname(path))}/{os.path.splitext(os.path.basename(path))[0]}"
-        names[name] = key
-        names[f"{name}-relaxed"] = key
-    return names
+def problem_of(label):
+    """ "unicycle1_v0_bugtrap_0" (the manifests' labels and relaxed files' stems) -> "unicycle1_v0/bugtrap_0"."""
+    system, _, problem = label.partition("_v0_")
+    return f"{system}_v0/{problem}"
 
 
 def load(results_dir):
@@ -46,14 +37,13 @@ def load(results_dir):
                        "FROM runs r JOIN experiments e ON r.experimentid = e.id "
                        "JOIN plannerConfigs p ON r.plannerid = p.id").fetchall()
     con.close()
-    names = problem_names()
     table = {}
     for experiment, config, solved, first, wall, solution_file in rows:
         duration = None
         if solved and solution_file:
             with open(os.path.join(results_dir, solution_file), encoding="utf-8") as f:
                 duration = sum(s["duration"] for s in json.load(f)["segments"])
-        table.setdefault((names[experiment], config), []).append((bool(solved), first if solved else wall, duration))
+        table.setdefault((problem_of(experiment), config), []).append((bool(solved), first if solved else wall, duration))
     return table
 
 

@@ -111,7 +111,7 @@ def vehicle_panels(summaries, vehicles, configs, path):
 def success_over_time(runs, group, configs, path):
     """Planner Arena's view: the share of runs solved by each time, every budget at once."""
     import numpy as np
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = plt.subplots(figsize=(9, 4))
     for i, config in enumerate(configs):
         mine = [r for r in runs if r.config == config]
         if not mine:
@@ -127,7 +127,7 @@ def success_over_time(runs, group, configs, path):
     ax.set_ylabel("runs solved by then (%)")
     ax.set_ylim(-2, 102)
     ax.set_title(f"{_label(group)}: success against time")
-    ax.legend(fontsize=6, loc="lower right")
+    ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)

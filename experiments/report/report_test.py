@@ -158,13 +158,14 @@ def test_official_claims_read_the_published_counts():
 def test_dynobench_table_reads_durations_and_the_reference(tmp_path):
     import json as json_module
 
-    from dynobench_table import build, load, problem_names, reference
-    assert problem_names()["car-parallel"] == "car1_v0/parallelpark_0"
+    from dynobench_table import build, load, problem_of, reference
+    assert problem_of("car1_v0_parallelpark_0") == "car1_v0/parallelpark_0"
     assert reference()["car1_v0/parallelpark_0"]["cost_s"] == "4.1"
     run_dir = tmp_path / "strict"
     (run_dir / "solutions").mkdir(parents=True)
     (run_dir / "solutions" / "a.json").write_text(json_module.dumps({"segments": [{"duration": 1.5}, {"duration": 2.0}]}))
-    make_db(str(run_dir / "results.db"), [("car-parallel", "bboe", 1, 0.4, 3.0, "1"), ("car-parallel", "bboe", 0, None, None, "2")])
+    make_db(str(run_dir / "results.db"), [("car1_v0_parallelpark_0", "bboe", 1, 0.4, 3.0, "1"),
+                                          ("car1_v0_parallelpark_0", "bboe", 0, None, None, "2")])
     con = sqlite3.connect(str(run_dir / "results.db"))
     con.execute("ALTER TABLE runs ADD COLUMN solution_file TEXT")
     con.execute("UPDATE runs SET solution_file = 'solutions/a.json' WHERE solved = 1")

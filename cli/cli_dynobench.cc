@@ -26,11 +26,12 @@ struct ImportPaths {
 
 int exportDynobench(const std::string& solution_path, const std::string& out_path, CliContext& ctx) {
   const Solution solution = loadSolution(solution_path);
-  const SystemEntry* entry = ctx.systems->find(solution.system);
-  if (!entry) throw InputError(solution_path, "system", fmt::format("unknown system '{}'", solution.system));
-  // dynobench replays actions with its own (Euler) integration, so the states are written so.
-  const std::string type = entry->dynobench_types.empty() ? solution.system : entry->dynobench_types.front();
-  const std::shared_ptr<const System> system = ctx.systems->makeDefault(type);
+  if (!ctx.systems->find(solution.system)) {
+    throw InputError(solution_path, "system", fmt::format("unknown system '{}'", solution.system));
+  }
+  // The solution's own system (dynobench's types integrate as dynobench does), so the states
+  // written are the ones its controls give.
+  const std::shared_ptr<const System> system = ctx.systems->makeDefault(solution.system);
   writeFileAtomically(out_path, dynobenchTrajectoryYaml(solution, *system));
   fmt::print("{}\n", out_path);
   return 0;

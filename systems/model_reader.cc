@@ -94,6 +94,9 @@ void ModelReader::expectText(const std::string& key, const std::string& expected
 }
 
 void readSharedModelValues(const ModelReader& model, SystemDescription& description) {
+  // Set by the registry only, for a system asked for by its dynobench type (a model file that
+  // names it is refused as an unknown key): the system then carries that name.
+  if (model.has("dynobench_type")) description.name = model.text("dynobench_type");
   description.dt = model.number("dt", NumberRange::kPositive);
 
   const std::vector<double> steps = model.numbers("edge_duration_steps", 2, NumberRange::kPositive);

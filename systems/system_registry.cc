@@ -18,9 +18,13 @@ namespace {
 
 std::string embeddedSource(const SystemEntry& entry) { return "<embedded>/systems/models/" + entry.name + ".yaml"; }
 
-// A dynobench type names its model integrated as dynobench does.
+// A dynobench type names its model integrated as dynobench does, under the type's own name
+// (so solutions, bundles and exports say which of the two they belong to).
+// dynobench's problems are defined by its Euler integration, so the type overrides the key.
 YAML::Node asAskedFor(YAML::Node model, const SystemEntry& entry, const std::string& name_or_type) {
-  if (name_or_type != entry.name) model["integrator"] = "euler";
+  if (name_or_type == entry.name) return model;
+  model["integrator"] = "euler";
+  model["dynobench_type"] = name_or_type;
   return model;
 }
 

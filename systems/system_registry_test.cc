@@ -20,7 +20,7 @@ TEST(SystemRegistryTest, FindsSystemsByNameAndDynobenchAlias) {
     ASSERT_NE(registry.find(alias), nullptr) << alias;
     EXPECT_EQ(registry.find(alias)->name, name);
     ASSERT_NE(registry.find(name), nullptr) << name;
-    EXPECT_EQ(registry.makeDefault(alias)->name(), name);
+    EXPECT_EQ(registry.makeDefault(alias)->name(), alias);  // our model, under dynobench's name
   }
   EXPECT_EQ(registry.find("quadrotor"), nullptr);
 }
@@ -58,6 +58,7 @@ TEST(SystemRegistryTest, DynobenchTypesIntegrateAsDynobenchDoes) {
     EXPECT_EQ(ours->description().integrator, Integrator::kRk4);
     EXPECT_EQ(theirs->description().integrator, Integrator::kEuler);
     EXPECT_NE(ours->parameterHash(), theirs->parameterHash()) << type;
+    EXPECT_EQ(theirs->name(), type);
     State x = State::Zero(theirs->stateDim());
     Control u = theirs->controlBounds().upper;
     State x_dot(theirs->stateDim());

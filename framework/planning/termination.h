@@ -18,6 +18,8 @@ class Termination {
 
   bool shouldStop(std::uint64_t iteration) const { return iteration >= max_iterations_ || Clock::now() >= deadline_; }
   double elapsedSeconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double remainingSeconds() const { return std::chrono::duration<double>(deadline_ - Clock::now()).count(); }
+  std::uint64_t maxIterations() const { return max_iterations_; }
   Clock::time_point start() const { return start_; }
 
  private:

@@ -167,7 +167,7 @@ Scenario generateRandomScenario(const std::string& difficulty_name, std::uint64_
     const State rest = State::Zero(system->stateDim());
     State start = system->transform(rest, ends.start);
     State goal = system->transform(rest, ends.goal);
-    return Scenario{fmt::format("random_{}_{}", difficulty.name, seed), "", std::move(system), "",
+    return Scenario{fmt::format("random_{}_{}", difficulty.name, seed), "", std::move(system),
                     World(bounds, std::move(obstacles)), std::move(start), GoalRegion{std::move(goal)}};
   }
   throw std::runtime_error(fmt::format("no {} world could be filled for seed {}", difficulty.name, seed));

@@ -162,6 +162,11 @@ GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::share
                              bool dynobench_problem) {
   const std::optional<YamlField> tolerance = root.optional("goal_tolerance");
   if (!tolerance) return dynobench_problem ? dynobenchGoal(std::move(goal), system) : GoalRegion{std::move(goal)};
+  for (const auto& [key, value] : tolerance->entries()) {
+    if (key != "distance" && key != "dynobench" && key != "position" && key != "yaw" && key != "state") {
+      value.fail("unknown key (expected position, yaw, state, distance or dynobench)");
+    }
+  }
   GoalRegion region{std::move(goal)};
   readBall(*tolerance, "distance", GoalDistance::kSystem, system, region);
   readBall(*tolerance, "dynobench", GoalDistance::kDynobench, system, region);
@@ -205,13 +210,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const StateValidityChecker checker(*system, world);
   State start = readState(robot["start"], checker);
   State goal = readState(robot["goal"], checker);
-  const bool dynobench_problem = robot["type"].text() != system->name();  // a dynobench type, not our name
+  const bool dynobench_problem = systems.find(robot["type"].text())->name != robot["type"].text();  // a dynobench type
   GoalRegion goal_region = readGoalTolerance(root, std::move(goal), system, dynobench_problem);
 
   const std::string scenario_name =
       name ? name->text() : std::filesystem::path(source_name).stem().string();
-  return Scenario{scenario_name, "", std::move(system), robot["type"].text(), std::move(world), std::move(start),
-                  std::move(goal_region)};
+  return Scenario{scenario_name, "", std::move(system), std::move(world), std::move(start), std::move(goal_region)};
 }
 
 Scenario loadScenario(const std::string& path, const SystemRegistry& systems) {

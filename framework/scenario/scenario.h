@@ -18,9 +18,6 @@ struct Scenario {
   std::string name;
   std::string path;  // the file it came from ("" for generated ones)
   std::shared_ptr<const System> system;
-  // The robot type as the file names it: a dynobench type ("car1_v0") names our model
-  // integrated as dynobench does; "" means system->name().
-  std::string robot_type;
   World world;
   State start;
   GoalRegion goal;

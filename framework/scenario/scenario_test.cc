@@ -68,8 +68,8 @@ TEST(Dynobench, EveryProblemFileParses) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     const Scenario s = loadScenario(entry.path().string(), builtinSystems());
-    // The folder names dynobench's system; the registry resolves it by alias.
-    EXPECT_EQ(builtinSystems().find(entry.path().parent_path().filename().string())->name, s.system->name());
+    // The folder names dynobench's system: our model under that name, integrated as dynobench does.
+    EXPECT_EQ(entry.path().parent_path().filename().string(), s.system->name());
     EXPECT_FALSE(s.world.obstacles().empty());
     // Written back, dynobench's boxes stay boxes, so dynobench can read our copy.
     const std::string yaml = scenarioToYaml(s);
@@ -91,7 +91,7 @@ TEST(Dynobench, BoxesBecomeRectangles) {
   ASSERT_TRUE(s.goal.ball != nullptr);
   EXPECT_EQ(s.goal.ball->metric, GoalDistance::kDynobench);
   EXPECT_EQ(s.goal.ball->radius, kDynobenchGoalTolerance);
-  EXPECT_EQ(s.robot_type, "unicycle1_v0");
+  EXPECT_EQ(s.system->name(), "unicycle1_v0");
   EXPECT_EQ(s.system->description().integrator, Integrator::kEuler);
 }
 
@@ -353,7 +353,8 @@ TEST(ScenarioParse, StateTolerancesHoldTheNamedComponents) {
   for (const auto& [bad, field] : {std::pair{"{state: {speed: 0.1}}", "goal_tolerance.state.speed"},
                                    std::pair{"{state: {v: -1}}", "goal_tolerance.state.v"},
                                    std::pair{"{state: {yaw: 0.1}}", "goal_tolerance.state.yaw"},
-                                   std::pair{"{distance: 0.5, dynobench: 0.03}", "goal_tolerance.dynobench"}}) {
+                                   std::pair{"{distance: 0.5, dynobench: 0.03}", "goal_tolerance.dynobench"},
+                                   std::pair{"{dynobnech: 0.03}", "goal_tolerance.dynobnech"}}) {
     try {
       parseScenario(head + "goal_tolerance: " + bad + "\n", "bad.yaml", builtinSystems());
       ADD_FAILURE() << bad << " accepted";

@@ -117,7 +117,7 @@ std::string scenarioToYaml(const Scenario& scenario) {
   out << YAML::EndSeq << YAML::EndMap;
 
   out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  out << YAML::Key << "type" << YAML::Value << (scenario.robot_type.empty() ? scenario.system->name() : scenario.robot_type);
+  out << YAML::Key << "type" << YAML::Value << scenario.system->name();
   out << YAML::Key << "start" << YAML::Value;
   emitState(out, scenario.start);
   out << YAML::Key << "goal" << YAML::Value;

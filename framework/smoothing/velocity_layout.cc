@@ -23,13 +23,13 @@ VelocityLayout velocityLayout(const System& system) {
   const ControlBounds& u = system.controlBounds();
   const StateBounds& x = system.stateBounds();
   VelocityLayout layout;
-  if (system.name() == "diff_drive" || system.name() == "official_unicycle") {
+  if (system.name() == "diff_drive" || system.name() == "unicycle1_v0" || system.name() == "official_unicycle") {
     layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration),
                        channel("w", 1, u.lower[1], u.upper[1], d.max_angular_acceleration)};
-  } else if (system.name() == "car_with_trailer") {
+  } else if (system.name() == "car_with_trailer" || system.name() == "car1_v0") {
     layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration)};
     layout.steering_controls = {1};
-  } else if (system.name() == "unicycle") {
+  } else if (system.name() == "unicycle" || system.name() == "unicycle2_v0") {
     layout.in_state = true;
     layout.channels = {channel("v", 3, x.lower[3], x.upper[3], d.max_acceleration),
                        channel("w", 4, x.lower[4], x.upper[4], d.max_angular_acceleration)};

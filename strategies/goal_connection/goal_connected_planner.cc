@@ -35,30 +35,34 @@ class GoalConnectedPlanner final : public Planner {
     GoalBall grown = *goal.ball;
     grown.radius = std::max(grown.radius, relaxed_radius_);
     goal.ball = std::make_shared<const GoalBall>(grown);
-    const Scenario relaxed{scenario.name, scenario.path, scenario.system, scenario.robot_type,
+    const Scenario relaxed{scenario.name, scenario.path, scenario.system,
                            World(scenario.world.bounds(), scenario.world.obstacles()), scenario.start, std::move(goal)};
     PlanningProblem inner_problem = problem;
     inner_problem.scenario = &relaxed;
     const System& system = *scenario.system;
 
     PlanResult result;
-    std::uint64_t iterations = 0;
-    for (std::uint64_t round = 0; !termination.shouldStop(iterations); ++round) {
+    PlannerStatistics total;
+    for (std::uint64_t round = 0; total.iterations < termination.maxIterations() && termination.remainingSeconds() > 0.0; ++round) {
       inner_problem.seed = problem.seed + round * 0x9E3779B97F4A7C15ULL;
-      result = inner_->solve(inner_problem, termination);
-      iterations += result.statistics.iterations;
+      // Each round gets what is left of the budget, iterations included.
+      const Termination rest(termination.remainingSeconds(), termination.maxIterations() - total.iterations);
+      result = inner_->solve(inner_problem, rest);
+      accumulate(total, result.statistics);
       if (!result.solution.solved) break;
-      if (connect(scenario, system, result)) {
-        result.statistics.iterations = iterations;
-        result.solution.time_s = termination.elapsedSeconds();
+      if (connect(scenario, system, termination, result)) {
+        total.time_to_first_solution_s = termination.elapsedSeconds();
+        total.first_solution_cost = result.solution.cost;
+        finish(result, total, termination);
         return result;
       }
     }
     result.solution.solved = false;
     result.solution.segments.clear();
     result.solution.cost = 0.0;
-    result.statistics.iterations = iterations;
-    result.solution.time_s = termination.elapsedSeconds();
+    total.time_to_first_solution_s = -1.0;
+    total.first_solution_cost = -1.0;
+    finish(result, total, termination);
     return result;
   }
 
@@ -74,15 +78,35 @@ class GoalConnectedPlanner final : public Planner {
     }
   }
 
-  // Replaces the tail of the inner solution by a connection to the exact goal, when one exists.
-  bool connect(const Scenario& scenario, const System& system, PlanResult& result) const {
+  // The counters of every round, so a result reports all the work its budget paid for.
+  static void accumulate(PlannerStatistics& total, const PlannerStatistics& round) {
+    total.iterations += round.iterations;
+    total.propagation_attempts += round.propagation_attempts;
+    total.collision_checks += round.collision_checks;
+    total.forward_tree_size = round.forward_tree_size;
+    total.reverse_tree_size = round.reverse_tree_size;
+  }
+
+  void finish(PlanResult& result, PlannerStatistics total, const Termination& termination) const {
+    total.phases = result.statistics.phases;
+    result.statistics = std::move(total);
+    result.solution.time_s = termination.elapsedSeconds();
+    result.solution.statistics = result.statistics.toJson();
+  }
+
+  // Replaces the tail of the inner solution by a connection to the exact goal, when one exists
+  // (an inner solution already inside the exact goal is kept as it is).
+  bool connect(const Scenario& scenario, const System& system, const Termination& termination, PlanResult& result) const {
     const std::vector<Control> path = stepControls(result.solution, system);
     std::vector<State> states{result.solution.start};
     for (const Control& u : path) states.push_back(system.step(states.back(), u));
-    for (int attempt = 0; attempt < connect_from_; ++attempt) {
+    if (scenario.goal.contains(states.back())) return true;
+    for (int attempt = 0; attempt < connect_from_ && termination.remainingSeconds() > 0.0; ++attempt) {
       const int from = static_cast<int>(path.size()) - 10 * attempt;
       if (from < 0) break;
-      const std::optional<std::vector<Control>> tail = connectToGoal(scenario, states[static_cast<std::size_t>(from)], options_);
+      GoalConnectionOptions options = options_;
+      options.max_seconds = termination.remainingSeconds();
+      const std::optional<std::vector<Control>> tail = connectToGoal(scenario, states[static_cast<std::size_t>(from)], options);
       if (!tail) continue;
       std::vector<Control> controls(path.begin(), path.begin() + from);
       controls.insert(controls.end(), tail->begin(), tail->end());
@@ -92,6 +116,7 @@ class GoalConnectedPlanner final : public Planner {
       const nlohmann::json own = params_.values();
       for (const auto& [key, value] : own.items()) connected.planner_params[key] = value;
       connected.seed = result.solution.seed;
+      connected.setup_time_s = result.solution.setup_time_s;
       result.solution = std::move(connected);
       return true;
     }

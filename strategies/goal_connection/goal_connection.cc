@@ -78,6 +78,7 @@ std::optional<std::vector<Control>> connectToGoal(const Scenario& scenario, cons
   }
   ceres::Solver::Options solver;
   solver.max_num_iterations = options.max_iterations;
+  solver.max_solver_time_in_seconds = std::max(options.max_seconds, 1e-3);
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.logging_type = ceres::SILENT;
   solver.num_threads = 1;

@@ -14,6 +14,7 @@ namespace bboe {
 struct GoalConnectionOptions {
   int steps = 30;            // controls to optimise, each held for one dt
   int max_iterations = 100;  // Ceres iterations per attempt
+  double max_seconds = 1e9;  // Ceres's own time limit (the caller's remaining budget)
 };
 
 // Per-step controls that drive `from` into scenario.goal with every state valid, ending at the

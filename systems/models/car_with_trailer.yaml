@@ -16,6 +16,7 @@ max_angular_vel: 10         # dynobench's time lower bound only; unused by BBoE
 diff_max_abs: 0.785398      # jackknife limit on |yaw0 - yaw1|: dynobench's default pi / 4
 distance_weights: [1, 0.5, 0.5]  # (x, y) share the first weight
 dt: 0.1
+integrator: rk4              # BBoE extension: rk4, or euler (dynobench's types always euler)
 # BBoE extension: bundle edge durations in whole dt steps, [min, max].
 edge_duration_steps: [5, 30]
 # BBoE extension: a discrete action set (one list per control), or none: any control within bounds.

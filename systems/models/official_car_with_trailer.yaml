@@ -14,6 +14,7 @@ max_steering_rate_abs: 2.0  # |steer_rate|
 # The official d_X: sqrt(dx^2 + dy^2 + (0.25 dv)^2); yaw, steer and yaw1 weigh 0.
 distance_weights: [1, 0, 0.25, 0, 0]
 dt: 0.1
+integrator: rk4              # BBoE extension: rk4, or euler (dynobench's types always euler)
 # Official durations are round(U(0.1, 1.0), 1) s: 1 to 10 steps (ours uniform over the steps).
 edge_duration_steps: [1, 10]
 # The official kd-tree ball of radius 0.1 over (v / 4, steer / (pi/3), yaw1 / pi). Here the

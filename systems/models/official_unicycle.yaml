@@ -17,6 +17,7 @@ max_angular_acc: 1.5707963267948966
 distance_weights: [1, 0]
 # The official step is 0.1 s: its 1 s edges are checked at 10 states.
 dt: 0.1
+integrator: rk4              # BBoE extension: rk4, or euler (dynobench's types always euler)
 # The official Monte-Carlo planners propagate for a fixed 1 s (use_fixed_sampling_time).
 edge_duration_steps: [10, 10]
 # The official action set (GBRRT's maneuver library, trial_scripts/compare_*.py): v in

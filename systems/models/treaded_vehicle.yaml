@@ -11,6 +11,7 @@ track_width: 1.0
 # The official d_X: sqrt(dx^2 + dy^2 + (0.25 dv_left)^2 + (0.25 dv_right)^2); yaw weighs 0.
 distance_weights: [1, 0, 0.25, 0.25]
 dt: 0.1
+integrator: rk4              # BBoE extension: rk4, or euler (dynobench's types always euler)
 edge_duration_steps: [1, 10]
 # The official kd-tree ball of radius 0.1 over (v_left / 5, v_right / 5).
 near_scales: [5.0, 5.0]

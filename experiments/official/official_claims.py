@@ -28,8 +28,10 @@ def published_arms(path=PUBLISHED):
 
 
 def rerun_arms(runs):
-    """{(column, official row): Arm} of our rerun; our bboe_official is the row BBoE."""
+    """{(column, official row): Arm} of our rerun (the official_table2* sweeps only: this
+    project's own unicycle and car scenes share those names); our bboe_official is the row BBoE."""
     arms = {}
+    runs = [r for r in runs if r.sweep.startswith("official_table2")]
     for column in COLUMNS:
         in_column = [r for r in runs if column_of(r.experiment) == column]
         for names, planner, params in ROWS:
@@ -38,7 +40,8 @@ def rerun_arms(runs):
                 continue
             chosen = [r for r in in_column if matches(r, planner, row_params(params, column))]
             if chosen and (column, row) not in arms:
-                arms[(column, row)] = Arm.of(f"{chosen[0].config} (ours as {row})", [(r.solved, r.time, r.cost) for r in chosen])
+                arms[(column, row)] = Arm.of(f"{chosen[0].config} (ours as {row})",
+                                             [(r.solved, r.time, r.cost, r.budget) for r in chosen])
     return arms
 
 

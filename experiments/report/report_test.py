@@ -80,9 +80,9 @@ def test_rate_threshold():
 def test_missing_data_is_not_evaluated_and_claims_aggregate():
     assert compare("g", "time", None, arm("b", [0.1] * 20)).status == NOT_EVALUATED
     assert aggregate([CONFIRMED, NOT_SEPARABLE]) == CONFIRMED
+    assert aggregate([NOT_SEPARABLE, NOT_SEPARABLE]) == NOT_SEPARABLE
     assert aggregate([CONFIRMED, REFUTED]) == REFUTED
     assert aggregate([CONFIRMED, INCONCLUSIVE]) == INCONCLUSIVE
-    assert aggregate([NOT_SEPARABLE, NOT_EVALUATED]) == NOT_SEPARABLE
     assert aggregate([NOT_EVALUATED]) == NOT_EVALUATED
 
 
@@ -108,7 +108,7 @@ def test_intervals_match_known_values():
 def make_db(path, rows):
     con = sqlite3.connect(path)
     con.executescript("""
-        CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT);
+        CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT, timelimit REAL DEFAULT 10.0);
         CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name TEXT, settings TEXT);
         CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, time REAL,
                            solved BOOLEAN, time_to_first_solution REAL, cost REAL, seed VARCHAR(24));""")
@@ -131,6 +131,7 @@ def test_load_runs_merges_databases_and_counts_a_repeated_run_once(tmp_path):
     runs, order = load_runs([a, b])
     assert order == ["bboe[k_bias=0.85]", "gbrrt"]
     assert len(runs) == 3
+    assert all(r.budget == 10.0 for r in runs)
     unsolved = [r for r in runs if r.config == "gbrrt"][0]
     assert unsolved.time == 10.0 and unsolved.cost is None  # the wall time spent, no cost
     solved = [r for r in runs if r.seed == "2"][0]
@@ -193,3 +194,25 @@ def test_first_cost_comes_from_the_progress_records(tmp_path):
     table = anytime_table(runs, ["hard"])
     assert "| hard | rrt_star[continue_after_first=true] | 58.00 | 50.00 | 0.300 |" in table
     assert "| rrt |" not in table
+
+
+def test_arms_under_different_budgets_meet_at_the_smaller():
+    # b solved everything, but half of it after 1 s; a ran with a 1 s budget.
+    a = Arm.of("a", [(True, 0.5, 1.0, 1.0)] * 20)
+    b = Arm.of("b", [(True, 0.1, 1.0, 60.0)] * 10 + [(True, 30.0, 1.0, 60.0)] * 10)
+    cell = compare("g", "success", a, b)
+    assert "b 10/20" in cell.evidence  # b judged at a's 1 s
+    assert verdict_of(compare("g", "success", a, b)) == CONFIRMED
+
+
+def test_a_scaled_time_past_the_other_budget_ranks_with_its_failures():
+    # a at 0.4 s, b unsolved at 1 s: "4x faster" cannot be told, 1.6 s is past b's budget.
+    a = Arm.of("a", [(True, 0.4, 1.0, 1.0)] * 20)
+    b = Arm.of("b", [(False, 1.0, None, 1.0)] * 20)
+    assert verdict_of(compare("g", "time", a, b, factor=4.0)) == INCONCLUSIVE
+    assert verdict_of(compare("g", "time", a, b)) == CONFIRMED
+
+
+def test_a_claim_with_missing_cells_is_not_confirmed():
+    assert aggregate([CONFIRMED, NOT_EVALUATED]) == INCONCLUSIVE
+    assert aggregate([NOT_SEPARABLE, NOT_EVALUATED]) == INCONCLUSIVE

@@ -21,6 +21,8 @@ class Run:
     cost: float  # None when unsolved; for anytime planners the final cost
     seed: str = ""
     first_cost: float = None  # anytime planners: the cost of the first solution (progress table)
+    budget: float = math.inf  # the trial's time limit (s)
+    sweep: str = ""           # the manifest's name, when the database records it
 
 
 @dataclass
@@ -38,28 +40,36 @@ class Summary:
 
 def load_runs(db_paths):
     """Runs of one or more results.db files, and the configuration labels in first-seen order.
-    A run repeated across files (same experiment, configuration and seed) counts once."""
+    A run repeated across files (same experiment, configuration, seed and budget) counts once."""
     if isinstance(db_paths, str):
         db_paths = [db_paths]
     runs, order, seen = [], [], set()
     for db_path in db_paths:
         con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
         rows = con.execute(
-            "SELECT r.id, e.name, p.name, p.settings, r.solved, r.time_to_first_solution, r.time, r.cost, r.seed "
-            "FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
+            "SELECT r.id, e.name, p.name, p.settings, r.solved, r.time_to_first_solution, r.time, r.cost, r.seed, "
+            "e.timelimit FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
             "ORDER BY r.id").fetchall()
+        sweep = _manifest_name(con)
         order += [name for (name,) in con.execute("SELECT name FROM plannerConfigs ORDER BY id") if name not in order]
         first_costs = _first_costs(con)
         con.close()
-        for run_id, experiment, config, settings, solved, first, wall, cost, seed in rows:
-            key = (experiment, config, seed)
+        for run_id, experiment, config, settings, solved, first, wall, cost, seed, budget in rows:
+            key = (experiment, config, seed, budget)
             if key in seen:
                 continue
             seen.add(key)
             runs.append(Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
                             first if (solved and first is not None) else wall, cost if solved else None, seed or "",
-                            first_costs.get(run_id)))
+                            first_costs.get(run_id), budget if budget is not None else math.inf, sweep))
     return runs, order
+
+
+def _manifest_name(con):
+    if not con.execute("SELECT 1 FROM sqlite_master WHERE name = 'bboe_sweep'").fetchone():
+        return ""
+    row = con.execute("SELECT value FROM bboe_sweep WHERE key = 'manifest_name'").fetchone()
+    return row[0] if row else ""
 
 
 def _first_costs(con):

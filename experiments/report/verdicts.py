@@ -14,7 +14,9 @@ cells of one report, separately for the confirming and the refuting tests. A cel
   not separable   when both arms solved every run, or neither solved any (success), or
                   neither solved any (time, cost): no test can tell them apart.
 A claim over several cells is refuted when any cell is; confirmed when every separable cell is
-(and one is); not separable when no cell is separable; else inconclusive."""
+(and one is) and none lacks its data; not separable when no cell is separable; not evaluated
+when no cell has data; else inconclusive. Arms run under different time limits are compared
+at the smaller one."""
 
 import math
 from dataclasses import dataclass, field
@@ -28,19 +30,29 @@ CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
 
 @dataclass
 class Arm:
-    """One configuration's runs on one scenario group: (solved, time, cost) per run; time and
-    cost are None when unsolved. Published data may hold counts only (outcomes None)."""
+    """One configuration's runs on one scenario group: (solved, time, cost[, budget]) per run; time
+    and cost are None when unsolved. Published data may hold counts only (times None)."""
     label: str
     runs: int
     solved: int
     times: list = None   # per run, None when unsolved
     costs: list = None
+    budget: float = math.inf  # the smallest time limit among its runs
 
     @classmethod
     def of(cls, label, outcomes):
-        outcomes = list(outcomes)
-        return cls(label, len(outcomes), sum(1 for s, _, _ in outcomes if s),
-                   [t if s else None for s, t, _ in outcomes], [c if s else None for s, _, c in outcomes])
+        outcomes = [tuple(o) + (math.inf,) * (4 - len(o)) for o in outcomes]
+        return cls(label, len(outcomes), sum(1 for s, _, _, _ in outcomes if s),
+                   [t if s else None for s, t, _, _ in outcomes], [c if s else None for s, _, c, _ in outcomes],
+                   min((b for _, _, _, b in outcomes), default=math.inf))
+
+    def censored_at(self, limit):
+        """The same runs judged at a smaller budget: a solution found after `limit` was not found."""
+        if self.times is None or limit >= self.budget:
+            return self
+        keep = [t is not None and t <= limit for t in self.times]
+        return Arm(self.label, self.runs, sum(keep), [t if k else None for t, k in zip(self.times, keep)],
+                   [c if k else None for c, k in zip(self.costs, keep)], limit)
 
     def describe(self):
         rate = f"{self.solved}/{self.runs}"
@@ -75,6 +87,9 @@ def compare(group, metric, a, b, factor=1.0):
     if a is None or b is None:
         missing = " and ".join(x for x, arm in (("a", a), ("b", b)) if arm is None)
         return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
+    # Arms run under different budgets are compared at the smaller one.
+    limit = min(a.budget, b.budget)
+    a, b = a.censored_at(limit), b.censored_at(limit)
     word = {"success": "higher success than", "time": "faster than", "cost": "cheaper than"}[metric]
     text = f"{a.label} {word} {b.label}" if factor == 1.0 else f"{a.label} {factor:g}x faster than {b.label}"
     cell = Cell(group, metric, text, f"{a.describe()}; {b.describe()}")
@@ -98,7 +113,9 @@ def compare(group, metric, a, b, factor=1.0):
         cell.status = INCONCLUSIVE
         return cell
     values = (lambda arm: arm.times) if metric == "time" else (lambda arm: arm.costs)
-    xa = [math.inf if v is None else factor * v for v in values(a)]
+    # "f times faster": f * time(a) against time(b); beyond b's budget b's time is unknown, so
+    # such a scaled time ranks with b's unsolved runs, never below them.
+    xa = [math.inf if v is None or (metric == "time" and factor * v >= limit) else factor * v for v in values(a)]
     xb = [math.inf if v is None else v for v in values(b)]
     cell.p_confirm, cell.p_refute = less_p(xa, xb), less_p(xb, xa)
     return cell
@@ -150,8 +167,8 @@ def aggregate(verdicts):
         return REFUTED
     separable = [v for v in evaluated if v != NOT_SEPARABLE]
     if not separable:
-        return NOT_SEPARABLE
-    if all(v == CONFIRMED for v in separable):
+        return NOT_SEPARABLE if len(evaluated) == len(verdicts) else INCONCLUSIVE
+    if all(v == CONFIRMED for v in separable) and len(evaluated) == len(verdicts):
         return CONFIRMED
     return INCONCLUSIVE
 
@@ -167,8 +184,9 @@ def markdown(claims, title):
              f"How they are tested: one-sided tests at alpha = {ALPHA}, Holm-corrected across every tested cell "
              f"of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
-             "Each k_bias is judged on its own. A claim is refuted if any cell is, confirmed if every "
-             "separable cell is, not separable if no cell is (all at 100 % or all at 0 %).", ""]
+             "Each k_bias is judged on its own; arms under different time limits are compared at the smaller. "
+             "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
+             "not separable if no cell is (all at 100 % or all at 0 %).", ""]
     for claim in claims:
         lines.append(f"## {claim.text}: **{claim.verdict}**")
         lines.append(f"Source: {claim.source}.")
@@ -186,5 +204,5 @@ def arms_of(runs):
     """{(group, config label): Arm} of loaded runs (results_data.load_runs)."""
     outcomes = {}
     for r in runs:
-        outcomes.setdefault((group_of(r.experiment), r.config), []).append((r.solved, r.time, r.cost))
+        outcomes.setdefault((group_of(r.experiment), r.config), []).append((r.solved, r.time, r.cost, r.budget))
     return {key: Arm.of(key[1], values) for key, values in outcomes.items()}

@@ -70,7 +70,15 @@ def build(strict, relaxed):
     for _, c in list(strict) + list(relaxed):
         if c not in configs:
             configs.append(c)
-    lines = ["| problem | planner | success (3e-2) | median time (s) | median cost (s) | success (0.3) | "
+    lines = ["# The dynobench table", "",
+             "dynobench's nine problems (tests/data/dynobench, MIT) with dynobench's own dynamics (Euler at dt) and goal "
+             "test: the whole-state distance below 3e-2 (columns \"3e-2\"), and relaxed to 0.3 (columns \"0.3\", "
+             "experiments/scenarios/dynobench_relaxed). `+connect` is the labelled goal-connection step (a Ceres "
+             "trajectory optimisation from a state within 0.3 to the exact goal, re-checked). Success over the seeds; "
+             "median time to the first valid solution and median cost over the solved ones. Cost is dynobench's unit, "
+             "the trajectory's duration in seconds. iDb-A*'s cost and time are dynobench's stored reference "
+             "(reference_solutions.csv), measured on another machine with another budget.", "",
+             "| problem | planner | success (3e-2) | median time (s) | median cost (s) | success (0.3) | "
              "median time (s) | median cost (s) | iDb-A* cost (s) | iDb-A* time (s) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for p in problems:

@@ -66,10 +66,8 @@ def cell(runs):
 def build(strict, relaxed):
     ref = reference()
     problems = sorted({p for p, _ in strict} | {p for p, _ in relaxed})
-    configs = []
-    for _, c in list(strict) + list(relaxed):
-        if c not in configs:
-            configs.append(c)
+    # Each planner beside its +connect variant.
+    configs = sorted({c for _, c in list(strict) + list(relaxed)}, key=lambda c: (c.replace("+connect", ""), c))
     lines = ["# The dynobench table", "",
              "dynobench's nine problems (tests/data/dynobench, MIT) with dynobench's own dynamics (Euler at dt) and goal "
              "test: the whole-state distance below 3e-2 (columns \"3e-2\"), and relaxed to 0.3 (columns \"0.3\", "

@@ -4,12 +4,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "framework/bundle/checksum.h"
 #include "framework/core/input_error.h"
+#include "framework/core/text_file.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/yaml_field.h"
@@ -268,11 +267,7 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& source, 
 }
 
 Manifest loadManifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the manifest");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseManifest(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parseManifest(readTextFile(path, "manifest"), path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace bboe

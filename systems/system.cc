@@ -48,10 +48,19 @@ State System::saturated(State x) const {
   return x;
 }
 
-double System::distance(const State& a, const State& b) const {
+State System::difference(const State& a, const State& b) const {
   State delta = a - b;
   for (int i : d_.angle_indices) delta[i] = angleDifference(a[i], b[i]);
-  return delta.cwiseProduct(d_.distance_weights).norm();
+  return delta;
+}
+
+State System::wrapped(State x) const {
+  for (int i : d_.angle_indices) x[i] = wrapAngle(x[i]);
+  return x;
+}
+
+double System::distance(const State& a, const State& b) const {
+  return difference(a, b).cwiseProduct(d_.distance_weights).norm();
 }
 
 double System::positionDistance(const State& a, const State& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }

@@ -82,8 +82,11 @@ class System {
   // Monte-Carlo reverse trees).
   State stepBy(const State& x, const Control& u, double h) const;
 
-  // Weighted Euclidean distance with angle wrap-around:
-  // sqrt(sum_i (w_i * delta_i)^2), delta_i the shortest angle difference on angle components.
+  // a - b, angle components as the shortest rotation from b to a.
+  State difference(const State& a, const State& b) const;
+  // x with its angle components in [-pi, pi).
+  State wrapped(State x) const;
+  // Weighted Euclidean distance with angle wrap-around: |w .* difference(a, b)|.
   double distance(const State& a, const State& b) const;
   // Distance between the (x, y) positions only.
   static double positionDistance(const State& a, const State& b);

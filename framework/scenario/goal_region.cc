@@ -12,12 +12,9 @@ namespace bboe {
 
 double dynobenchDistance(const System& system, const State& a, const State& b) {
   const State& w = system.distanceWeights();
-  double sum = w[0] * System::positionDistance(a, b);
-  const std::vector<int>& angles = system.angleIndices();
-  for (int i = 2; i < system.stateDim(); ++i) {
-    const bool angle = std::find(angles.begin(), angles.end(), i) != angles.end();
-    sum += w[i] * std::abs(angle ? angleDifference(a[i], b[i]) : a[i] - b[i]);
-  }
+  const State delta = system.difference(a, b);
+  double sum = w[0] * std::hypot(delta[0], delta[1]);
+  for (int i = 2; i < system.stateDim(); ++i) sum += w[i] * std::abs(delta[i]);
   return sum;
 }
 

@@ -7,14 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "framework/core/angles.h"
 #include "framework/core/input_error.h"
+#include "framework/core/text_file.h"
 #include "framework/geometry/circle_polygon.h"
 #include "framework/scenario/box_obstacle.h"
 #include "framework/scenario/yaml_field.h"
@@ -184,14 +183,6 @@ GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::share
   return region;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source_name, const SystemRegistry& systems) {
@@ -219,7 +210,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
 }
 
 Scenario loadScenario(const std::string& path, const SystemRegistry& systems) {
-  Scenario scenario = parseScenario(readFile(path), path, systems);
+  Scenario scenario = parseScenario(readTextFile(path, "scenario file"), path, systems);
   scenario.path = path;
   return scenario;
 }

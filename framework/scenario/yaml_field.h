@@ -31,6 +31,7 @@ class YamlField {
 
   // The elements of a required list.
   std::vector<YamlField> elements() const;
+  bool isList() const { return node_.IsSequence(); }
   // The keys and values of a map, in file order.
   std::vector<std::pair<std::string, YamlField>> entries() const;
 

@@ -29,9 +29,8 @@ double speedAllowedBy(const VelocityLayout& layout, const std::vector<double>& r
 InputPath unrollSolution(const System& system, const Solution& solution) {
   InputPath path;
   path.dt = solution.dt;
-  path.states.push_back(solution.start);
   path.controls = stepControls(solution, system);
-  for (const Control& u : path.controls) path.states.push_back(system.step(path.states.back(), u));
+  path.states = stepStates(solution.start, path.controls, system);
   return path;
 }
 

@@ -3,36 +3,21 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <optional>
 
-#include "framework/core/angles.h"
-#include "framework/core/input_error.h"
+#include "framework/core/text_file.h"
+#include "framework/scenario/yaml_field.h"
 
 namespace bboe {
 
 namespace {
 
 template <typename Row>
-std::vector<Row> readRows(const YAML::Node& node, const std::string& path, const std::string& key, int width) {
-  const YAML::Node rows = node[key];
-  if (!rows || !rows.IsSequence()) throw InputError(path, key, "missing, or not a list");
+std::vector<Row> readRows(const YamlField& rows, int width) {
   std::vector<Row> out;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string field = fmt::format("{}[{}]", key, i);
-    if (!rows[i].IsSequence() || static_cast<int>(rows[i].size()) != width) {
-      throw InputError(path, field, fmt::format("expected a list of {} numbers", width));
-    }
-    Row row(width);
-    for (int k = 0; k < width; ++k) {
-      try {
-        row[k] = rows[i][static_cast<std::size_t>(k)].as<double>();
-      } catch (const YAML::Exception&) {
-        throw InputError(path, fmt::format("{}[{}]", field, k), "not a number");
-      }
-      if (!std::isfinite(row[k])) throw InputError(path, fmt::format("{}[{}]", field, k), "not finite");
-    }
-    out.push_back(std::move(row));
+  for (const YamlField& row : rows.elements()) {
+    const std::vector<double> values = row.numbers(static_cast<std::size_t>(width));
+    out.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), width));
   }
   return out;
 }
@@ -40,25 +25,24 @@ std::vector<Row> readRows(const YAML::Node& node, const std::string& path, const
 }  // namespace
 
 DynobenchTrajectory loadDynobenchTrajectory(const std::string& path, const System& system) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open the trajectory file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", fmt::format("not YAML: {}", e.what()));
+  const YamlField root = YamlField::parseDocument(readTextFile(path, "trajectory file"), path);
+  YamlField body = root;
+  if (const std::optional<YamlField> result = root.optional("result")) {
+    if (!result->isList()) {
+      body = *result;
+    } else {
+      const std::vector<YamlField> results = result->elements();
+      if (results.empty()) result->fail("an empty list of results");
+      body = results.front();
+    }
   }
-  if (!root.IsMap()) throw InputError(path, "", "expected a map with states and actions");
-  YAML::Node body = root;
-  if (root["result"]) body = root["result"].IsSequence() ? root["result"][0] : root["result"];
-  if (!body.IsMap()) throw InputError(path, "result", "expected a map with states and actions");
   DynobenchTrajectory t;
-  t.states = readRows<State>(body, path, "states", system.stateDim());
-  t.actions = readRows<Control>(body, path, "actions", system.controlDim());
-  if (t.actions.empty()) throw InputError(path, "actions", "empty");
+  t.states = readRows<State>(body["states"], system.stateDim());
+  t.actions = readRows<Control>(body["actions"], system.controlDim());
+  if (t.actions.empty()) body["actions"].fail("empty");
   if (t.states.size() != t.actions.size() + 1) {
-    throw InputError(path, "states", fmt::format("{} states for {} actions; dynobench needs one more state than actions",
-                                                 t.states.size(), t.actions.size()));
+    body["states"].fail(fmt::format("{} states for {} actions; dynobench needs one more state than actions",
+                                    t.states.size(), t.actions.size()));
   }
   return t;
 }
@@ -74,8 +58,7 @@ std::string dynobenchTrajectoryYaml(const Solution& solution, const System& syst
   out.SetDoublePrecision(12);
   out << YAML::BeginMap;
   const std::vector<Control> actions = stepControls(solution, system);
-  std::vector<State> states{solution.start};
-  for (const Control& u : actions) states.push_back(system.step(states.back(), u));
+  const std::vector<State> states = stepStates(solution.start, actions, system);
   out << YAML::Key << "cost" << YAML::Value << system.dt() * static_cast<double>(actions.size());
   out << YAML::Key << "num_states" << YAML::Value << states.size();
   out << YAML::Key << "states" << YAML::Value << YAML::BeginSeq;

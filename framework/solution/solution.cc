@@ -3,10 +3,9 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "framework/core/input_error.h"
+#include "framework/core/text_file.h"
 
 namespace bboe {
 
@@ -161,13 +160,10 @@ Solution solutionFromJson(const nlohmann::json& j, const std::string& source) {
 }
 
 Solution loadSolution(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readTextFile(path, "file");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, "", fmt::format("not valid JSON (byte {})", e.byte));
   }

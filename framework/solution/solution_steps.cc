@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "framework/core/angles.h"
-
 namespace bboe {
 
 Solution solutionFromControls(const State& start, const std::vector<Control>& controls, const System& system,
@@ -13,8 +11,7 @@ Solution solutionFromControls(const State& start, const std::vector<Control>& co
   s.system = system.name();
   s.solved = true;
   s.dt = system.dt();
-  s.start = start;
-  for (int i : system.angleIndices()) s.start[i] = wrapAngle(s.start[i]);
+  s.start = system.wrapped(start);
   State x = s.start;
   for (const Control& u : controls) {
     State next = system.step(x, u);
@@ -39,6 +36,13 @@ std::vector<Control> stepControls(const Solution& solution, const System& system
     for (long k = 0; k < steps; ++k) controls.push_back(segment.control);
   }
   return controls;
+}
+
+std::vector<State> stepStates(const State& start, const std::vector<Control>& controls, const System& system) {
+  std::vector<State> states{start};
+  states.reserve(controls.size() + 1);
+  for (const Control& u : controls) states.push_back(system.step(states.back(), u));
+  return states;
 }
 
 }  // namespace bboe

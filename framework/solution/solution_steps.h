@@ -15,5 +15,7 @@ Solution solutionFromControls(const State& start, const std::vector<Control>& co
                               const std::string& scenario);
 // Every per-step control of a solution, in order (each segment's control, duration / dt times).
 std::vector<Control> stepControls(const Solution& solution, const System& system);
+// The states those controls pass through from `start`, `start` first: one more than controls.
+std::vector<State> stepStates(const State& start, const std::vector<Control>& controls, const System& system);
 
 }  // namespace bboe

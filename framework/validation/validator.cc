@@ -9,8 +9,6 @@
 #include <cmath>
 #include <optional>
 
-#include "framework/core/angles.h"
-
 namespace bboe {
 
 namespace {
@@ -32,21 +30,13 @@ std::string formatVector(const Vector& v) {
 
 // The largest componentwise difference, angle components compared as shortest rotations.
 double stateDifference(const System& system, const State& a, const State& b) {
-  State delta = a - b;
-  for (int i : system.angleIndices()) delta[i] = angleDifference(a[i], b[i]);
-  return delta.cwiseAbs().maxCoeff();
+  return system.difference(a, b).cwiseAbs().maxCoeff();
 }
 
 bool controlWithinBounds(const ControlBounds& bounds, const Control& u) {
   if (!u.allFinite()) return false;
   const Control slack = kControlBoundRelativeTolerance * bounds.lower.cwiseAbs().cwiseMax(bounds.upper.cwiseAbs());
   return ((u.array() >= bounds.lower.array() - slack.array()) && (u.array() <= bounds.upper.array() + slack.array())).all();
-}
-
-// Angles are periodic: a recorded yaw of -3.1477 is the state at 3.1355.
-State wrapped(const System& system, State x) {
-  for (int i : system.angleIndices()) x[i] = wrapAngle(x[i]);
-  return x;
 }
 
 struct Failure {
@@ -129,7 +119,7 @@ class SolutionChecker {
 
   // Step 0 is the state the segment starts from, step k the state after k integration steps.
   std::optional<Failure> checkState(const State& recorded, int segment, int step) {
-    const State x = wrapped(system_, recorded);
+    const State x = system_.wrapped(recorded);  // a recorded yaw of -3.1477 is the state at 3.1355
     if (!system_.stateInBounds(x)) {
       return Failure{segment, step, fmt::format("state {} out of the state bounds", formatVector(x))};
     }
@@ -167,7 +157,7 @@ class SolutionChecker {
   std::optional<Failure> checkGoal() const {
     const bool empty = solution_.segments.empty();
     const State& last = empty ? solution_.start : solution_.segments.back().end;
-    if (scenario_.goal.contains(wrapped(system_, last))) return std::nullopt;
+    if (scenario_.goal.contains(system_.wrapped(last))) return std::nullopt;
     return Failure{static_cast<int>(solution_.segments.size()) - 1, -1,
                    fmt::format("end {} is not in the goal region around {} ({})", formatVector(last),
                                formatVector(scenario_.goal.goal), scenario_.goal.describe())};

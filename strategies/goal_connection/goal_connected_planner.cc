@@ -98,8 +98,7 @@ class GoalConnectedPlanner final : public Planner {
   // (an inner solution already inside the exact goal is kept as it is).
   bool connect(const Scenario& scenario, const System& system, const Termination& termination, PlanResult& result) const {
     const std::vector<Control> path = stepControls(result.solution, system);
-    std::vector<State> states{result.solution.start};
-    for (const Control& u : path) states.push_back(system.step(states.back(), u));
+    const std::vector<State> states = stepStates(result.solution.start, path, system);
     if (scenario.goal.contains(states.back())) return true;
     for (int attempt = 0; attempt < connect_from_ && termination.remainingSeconds() > 0.0; ++attempt) {
       const int from = static_cast<int>(path.size()) - 10 * attempt;

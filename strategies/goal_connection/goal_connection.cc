@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include "framework/core/angles.h"
 #include "framework/world/state_validity_checker.h"
 
 namespace bboe {
@@ -28,12 +27,8 @@ class EndStateError {
       x = system_.step(x, u);
       if (!x.allFinite()) return false;
     }
-    const State& w = system_.distanceWeights();
-    const std::vector<int>& angles = system_.angleIndices();
-    for (int i = 0; i < system_.stateDim(); ++i) {
-      const bool angle = std::find(angles.begin(), angles.end(), i) != angles.end();
-      residuals[i] = w[i] * (angle ? angleDifference(x[i], goal_[i]) : x[i] - goal_[i]);
-    }
+    const State weighted = system_.difference(x, goal_).cwiseProduct(system_.distanceWeights());
+    for (int i = 0; i < system_.stateDim(); ++i) residuals[i] = weighted[i];
     int r = system_.stateDim();
     for (int k = 1; k < steps_; ++k) {
       for (int j = 0; j < nu; ++j) residuals[r++] = kSmoothing * (controls[k][j] - controls[k - 1][j]);

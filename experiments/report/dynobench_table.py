@@ -14,12 +14,11 @@ import argparse
 import csv
 import json
 import os
-import sqlite3
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from results_data import median  # noqa: E402
+from results_data import load_runs, median  # noqa: E402
 
 DATA = os.path.join(HERE, "..", "..", "tests", "data", "dynobench")
 
@@ -30,20 +29,19 @@ def problem_of(label):
     return f"{system}_v0/{problem}"
 
 
+def duration_s(solution_file):
+    """dynobench's cost: the trajectory's duration, the sum of its segments' durations."""
+    with open(solution_file, encoding="utf-8") as f:
+        return sum(s["duration"] for s in json.load(f)["segments"])
+
+
 def load(results_dir):
     """{(problem, config): [(solved, time, duration_s or None)]}."""
-    con = sqlite3.connect(f"file:{os.path.join(results_dir, 'results.db')}?mode=ro", uri=True)
-    rows = con.execute("SELECT e.name, p.name, r.solved, r.time_to_first_solution, r.time, r.solution_file "
-                       "FROM runs r JOIN experiments e ON r.experimentid = e.id "
-                       "JOIN plannerConfigs p ON r.plannerid = p.id").fetchall()
-    con.close()
+    runs, _ = load_runs(os.path.join(results_dir, "results.db"))
     table = {}
-    for experiment, config, solved, first, wall, solution_file in rows:
-        duration = None
-        if solved and solution_file:
-            with open(os.path.join(results_dir, solution_file), encoding="utf-8") as f:
-                duration = sum(s["duration"] for s in json.load(f)["segments"])
-        table.setdefault((problem_of(experiment), config), []).append((bool(solved), first if solved else wall, duration))
+    for r in runs:
+        duration = duration_s(r.solution_file) if r.solution_file else None
+        table.setdefault((problem_of(r.experiment), r.config), []).append((r.solved, r.time, duration))
     return table
 
 

@@ -214,6 +214,32 @@ std::vector<PlannerConfig> parsePlanners(const Node& node) {
   return configs;
 }
 
+bool boolean(const Node& node) {
+  const std::string text = node.field().text();
+  if (text != "true" && text != "false") node.fail("expected true or false");
+  return text == "true";
+}
+
+std::optional<SmoothingOptions> parseSmoothing(const Node& node) {
+  SmoothingOptions options;
+  if (!node.yaml.IsMap()) {
+    if (!boolean(node)) return std::nullopt;
+    return options;
+  }
+  expectOnlyKeys(node, {"shortcut", "shortcut_time", "refine", "max_time_increase"});
+  if (const Node n = node.child("shortcut"); n.present()) options.shortcut = boolean(n);
+  if (const Node n = node.child("shortcut_time"); n.present()) {
+    options.shortcuts.time_budget_s = n.field().number();
+    if (options.shortcuts.time_budget_s <= 0.0) n.fail("expected a positive number of seconds");
+  }
+  if (const Node n = node.child("refine"); n.present()) options.refine = boolean(n);
+  if (const Node n = node.child("max_time_increase"); n.present()) {
+    options.refinement.max_time_increase = n.field().number();
+    if (options.refinement.max_time_increase < 0.0) n.fail("expected a non-negative fraction");
+  }
+  return options;
+}
+
 }  // namespace
 
 nlohmann::json Manifest::canonical() const {
@@ -226,9 +252,17 @@ nlohmann::json Manifest::canonical() const {
   }
   nlohmann::json planner_list = nlohmann::json::array();
   for (const PlannerConfig& p : planners) planner_list.push_back({{"planner", p.planner}, {"params", p.params}, {"label", p.label}});
-  return {{"name", name},           {"scenarios", scenario_list}, {"planners", planner_list},
-          {"trials", trials},       {"time_limit_s", time_limit_s}, {"max_iterations", max_iterations},
-          {"seed", seed}};
+  nlohmann::json j = {{"name", name},           {"scenarios", scenario_list}, {"planners", planner_list},
+                      {"trials", trials},       {"time_limit_s", time_limit_s}, {"max_iterations", max_iterations},
+                      {"seed", seed}};
+  // Absent without smoothing, so older manifests keep their hash.
+  if (smooth) {
+    j["smooth"] = {{"shortcut", smooth->shortcut},
+                   {"shortcut_time", smooth->shortcuts.time_budget_s},
+                   {"refine", smooth->refine},
+                   {"max_time_increase", smooth->refinement.max_time_increase}};
+  }
+  return j;
 }
 
 std::uint64_t Manifest::hash() const {
@@ -258,11 +292,7 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& source, 
   if (m.time_limit_s <= 0.0) time_limit.fail("must be positive");
   if (const Node n = root.child("max_iterations"); n.present()) m.max_iterations = integer(n, 1);
   m.seed = integer(required(root, "seed"), 0);
-  if (const Node smooth = root.child("smooth"); smooth.present()) {
-    const std::string text = smooth.field().text();
-    if (text != "true" && text != "false") smooth.fail("expected true or false");
-    m.smooth = text == "true";
-  }
+  if (const Node smooth = root.child("smooth"); smooth.present()) m.smooth = parseSmoothing(smooth);
   return m;
 }
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/smoothing/smoother.h"
+
 namespace bboe {
 
 // One scenario of a manifest: a file, or one member of a randomized family.
@@ -40,7 +42,10 @@ struct Manifest {
   // An iteration budget as well as the time budget: with it, a run that stops on iterations is
   // reproducible bit for bit on any machine (tests use it).
   std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max();
-  bool smooth = false;  // time-scale every validated solution (bboe smooth) and record its figures
+  // `smooth: true` or `smooth: {shortcut: true, shortcut_time: 0.05, refine: true,
+  // max_time_increase: 0.05}`: smooth every validated solution (bboe smooth, the trial's seed
+  // seeding the shortcuts) and record its figures. Absent or false: none.
+  std::optional<SmoothingOptions> smooth;
   std::uint64_t seed = 1;
 
   // Everything that determines the results, in a canonical form: equal manifests (whatever

@@ -58,6 +58,14 @@ TEST(Manifest, ParsesAGridOfParameters) {
 TEST(Manifest, SmoothIsOffUnlessAsked) {
   EXPECT_FALSE(parse(withLine("seed", "seed: 1")).smooth);
   EXPECT_TRUE(parse(withLine("seed", "seed: 1\nsmooth: true")).smooth);
+  EXPECT_FALSE(parse(withLine("seed", "seed: 1\nsmooth: false")).smooth);
+  const Manifest shortcut = parse(withLine("seed", "seed: 1\nsmooth: {shortcut: true, shortcut_time: 0.2}"));
+  ASSERT_TRUE(shortcut.smooth);
+  EXPECT_TRUE(shortcut.smooth->shortcut);
+  EXPECT_DOUBLE_EQ(shortcut.smooth->shortcuts.time_budget_s, 0.2);
+  EXPECT_TRUE(shortcut.smooth->refine);
+  EXPECT_NE(shortcut.hash(), parse(withLine("seed", "seed: 1\nsmooth: true")).hash());
+  EXPECT_EQ(parse(withLine("seed", "seed: 1")).hash(), parse(withLine("seed", "seed: 1\nsmooth: false")).hash());
 }
 
 TEST(Manifest, ExpandsRandomFamilies) {
@@ -136,6 +144,9 @@ TEST(ManifestErrors, Numbers) {
   expectError(withLine("seed", "seed: -3"), "seed", "whole number >= 0");
   expectError(withLine("seed", "seed: 1\nmax_iterations: 0"), "max_iterations", "whole number >= 1");
   expectError(withLine("seed", "seed: 1\nsmooth: perhaps"), "smooth", "true or false");
+  expectError(withLine("seed", "seed: 1\nsmooth: {shortcut: yes please}"), "smooth.shortcut", "true or false");
+  expectError(withLine("seed", "seed: 1\nsmooth: {shortcut_time: -1}"), "smooth.shortcut_time", "positive");
+  expectError(withLine("seed", "seed: 1\nsmooth: {shortcuts: true}"), "smooth.shortcuts", "unknown key");
 }
 
 TEST(ManifestErrors, Scenarios) {

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "framework/core/input_error.h"
 
@@ -34,7 +35,7 @@ CREATE TABLE IF NOT EXISTS runs
    validated BOOLEAN, verdict TEXT, solution_file TEXT,
    travel_time_before REAL, travel_time_after REAL, path_length_before REAL, path_length_after REAL,
    max_acceleration_before REAL, max_acceleration_after REAL, smoothing_solve_time REAL, smoothed BOOLEAN,
-   setup_time REAL,
+   setup_time REAL, travel_time REAL, time_optimal_travel_time REAL, shortcut_length REAL,
    FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
    FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
 CREATE TABLE IF NOT EXISTS progress
@@ -81,12 +82,12 @@ ResultsDatabase::ResultsDatabase(const std::string& dir)
 void ResultsDatabase::createSchema() {
   SqliteTransaction transaction(connection_);
   connection_.execute(kSchema);
-  // Databases written before setup_time existed gain the column, so their sweeps resume.
-  bool has_setup_time = false;
-  for (SqliteStatement columns = connection_.prepare("PRAGMA table_info(runs)"); columns.step();) {
-    has_setup_time = has_setup_time || columns.text(1) == "setup_time";
+  // Databases written before these columns existed gain them, so their sweeps resume.
+  std::set<std::string> columns;
+  for (SqliteStatement info = connection_.prepare("PRAGMA table_info(runs)"); info.step();) columns.insert(info.text(1));
+  for (const char* late : {"setup_time", "travel_time", "time_optimal_travel_time", "shortcut_length"}) {
+    if (columns.count(late) == 0) connection_.execute(fmt::format("ALTER TABLE runs ADD COLUMN {} REAL", late));
   }
-  if (!has_setup_time) connection_.execute("ALTER TABLE runs ADD COLUMN setup_time REAL");
   SqliteStatement insert = connection_.prepare("INSERT OR IGNORE INTO enums (name, value, description) VALUES ('status', ?, ?)");
   for (std::size_t v = 0; v < kRunStatusNames.size(); ++v) {
     insert.bind(1, static_cast<std::int64_t>(v)).bind(2, std::string(kRunStatusNames[v])).run();
@@ -177,8 +178,9 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       "solution_segments, graph_states, run_key, trial, seed, time_to_first_solution, cost, iterations, propagation_attempts, "
       "collision_checks, forward_tree_size, reverse_tree_size, time_nearest_neighbour, time_selection, time_propagation, "
       "time_collision, validated, verdict, solution_file, travel_time_before, travel_time_after, path_length_before, "
-      "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed, setup_time) "
-      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed, setup_time, travel_time, "
+      "time_optimal_travel_time, shortcut_length) "
+      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const auto as_int = [](auto v) { return static_cast<std::int64_t>(v); };
   insert.bind(1, experiment_ids_.at(outcome.spec.scenario_index))
       .bind(2, config_ids_.at(outcome.spec.config_index))
@@ -206,7 +208,9 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       .bind(24, validated)
       .bind(25, outcome.verdict)
       .bind(26, solution_file);
-  // Smoothing columns (smooth: true): the linear channel's peak acceleration (v or a), in m/s^2.
+  // Smoothing columns (smooth): the linear channel's peak acceleration (v or a), in m/s^2;
+  // smoothing_solve_time is the whole time scaling with its validation, shortcuts excluded;
+  // shortcut_length the path length after shortcuts (NULL without them).
   const auto smoothed = [&](auto field) -> std::optional<double> {
     if (!outcome.smoothing) return std::nullopt;
     return field(*outcome.smoothing);
@@ -218,9 +222,14 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       .bind(30, smoothed([](const SmoothingReport& r) { return r.path_length_after; }))
       .bind(31, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_before); }))
       .bind(32, smoothed([&](const SmoothingReport& r) { return peak(r.peak_acceleration_after); }))
-      .bind(33, smoothed([](const SmoothingReport& r) { return r.solve_time_s; }))
+      .bind(33, smoothed([](const SmoothingReport& r) { return r.smoothing_time_s; }))
       .bind(34, smoothed([](const SmoothingReport& r) { return r.smoothed ? 1.0 : 0.0; }))
-      .bind(35, solution.setup_time_s);
+      .bind(35, solution.setup_time_s)
+      .bind(36, has_solution ? std::optional<double>(travelTime(solution)) : std::nullopt)
+      .bind(37, smoothed([](const SmoothingReport& r) { return r.time_optimal_travel_time; }))
+      .bind(38, outcome.smoothing && outcome.smoothing->shortcut.applied
+                    ? std::optional<double>(outcome.smoothing->shortcut.path_length_after)
+                    : std::nullopt);
   insert.run();
   const std::int64_t run_id = connection_.lastInsertId();
   SqliteStatement progress = connection_.prepare("INSERT OR IGNORE INTO progress (runid, time, best_cost) VALUES (?, ?, ?)");

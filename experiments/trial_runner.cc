@@ -36,7 +36,6 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
       outcome.solved = report.valid;
       outcome.status = report.valid ? RunStatus::kExactSolution : RunStatus::kInvalidSolution;
       outcome.verdict = report.verdict;
-      if (outcome.solved && manifest.smooth) outcome.smoothing = smoothSolution(scenario, outcome.solution).report;
     }
   } catch (const std::exception& e) {
     // One failing trial must not take a long sweep down; it is recorded as a crash.
@@ -44,6 +43,17 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
     outcome.verdict = std::string("planner threw: ") + e.what();
   }
   outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Outside the planning clock: smoothing is post-processing, timed by its own report.
+  if (outcome.solved && manifest.smooth) {
+    SmoothingOptions options = *manifest.smooth;
+    options.shortcuts.seed = spec.seed;
+    try {
+      outcome.smoothing = smoothSolution(scenario, outcome.solution, options).report;
+    } catch (const std::exception& e) {
+      outcome.smoothing = SmoothingReport{};
+      outcome.smoothing->message = std::string("input unchanged: ") + e.what();
+    }
+  }
   return outcome;
 }
 

@@ -14,6 +14,10 @@ class DiffDrive final : public SingleBodySystem {
   // Every state component is part of the pose.
   int nonPoseDim() const override { return 0; }
   void nonPoseCoordinates(const State& /*x*/, double* /*out*/) const override {}
+  // Turn in place to face `to` (or away from it, reversing, when that is quicker), drive
+  // straight, turn to its yaw: each piece a whole number of steps at a constant control within
+  // the bounds. None for a model with an action set, whose controls are fixed.
+  std::optional<std::vector<Control>> exactSteer(const State& from, const State& to) const override;
 };
 
 SystemEntry diffDriveEntry();

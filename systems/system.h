@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,13 @@ class System {
   double distance(const State& a, const State& b) const;
   // Distance between the (x, y) positions only.
   static double positionDistance(const State& a, const State& b);
+
+  // Per-step controls that drive `from` to `to` exactly (up to float rounding), obstacles
+  // ignored: a shortest motion where the system has a closed-form steer (turn-drive-turn for
+  // diff_drive), nullopt where it has none. Shortcuts splice such motions into a path.
+  virtual std::optional<std::vector<Control>> exactSteer(const State& /*from*/, const State& /*to*/) const {
+    return std::nullopt;
+  }
 
   // Pose-invariant coordinates (empty for diff_drive; v, w for the unicycle; the hitch angle
   // for the car with trailer). The bundle indexes edges by these.

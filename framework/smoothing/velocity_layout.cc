@@ -76,10 +76,4 @@ std::vector<double> peakAccelerations(const System& system, const VelocityLayout
   return peak;
 }
 
-double travelTime(const Solution& solution) {
-  double total = 0.0;
-  for (const Segment& s : solution.segments) total += s.duration;
-  return total;
-}
-
 }  // namespace bboe

@@ -39,6 +39,4 @@ std::vector<std::vector<double>> velocityHistory(const System& system, const Vel
 // The largest |velocity change| / dt per channel over the history.
 std::vector<double> peakAccelerations(const System& system, const VelocityLayout& layout, const Solution& solution);
 
-double travelTime(const Solution& solution);
-
 }  // namespace bboe

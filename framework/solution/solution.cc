@@ -107,6 +107,12 @@ Segment segmentFromJson(const FieldReader& r, const nlohmann::json& j, const std
 
 }  // namespace
 
+double travelTime(const Solution& solution) {
+  double total = 0.0;
+  for (const Segment& s : solution.segments) total += s.duration;
+  return total;
+}
+
 nlohmann::json solutionToJson(const Solution& solution) {
   nlohmann::json segments = nlohmann::json::array();
   for (const Segment& s : solution.segments) {
@@ -122,6 +128,7 @@ nlohmann::json solutionToJson(const Solution& solution) {
       {"time_s", solution.time_s},
       {"setup_time_s", solution.setup_time_s},
       {"cost", solution.cost},
+      {"travel_time_s", travelTime(solution)},
       {"dt", solution.dt},
       {"start", vectorToJson(solution.start)},
       {"segments", std::move(segments)},
@@ -146,6 +153,7 @@ Solution solutionFromJson(const nlohmann::json& j, const std::string& source) {
   s.time_s = r.nonNegativeNumber(r.member(j, "", "time_s"), "time_s");
   if (j.contains("setup_time_s")) s.setup_time_s = r.nonNegativeNumber(j["setup_time_s"], "setup_time_s");
   s.cost = r.nonNegativeNumber(r.member(j, "", "cost"), "cost");
+  if (j.contains("travel_time_s")) s.recorded_travel_time_s = r.nonNegativeNumber(j["travel_time_s"], "travel_time_s");
   s.dt = r.finiteNumber(r.member(j, "", "dt"), "dt");
   if (s.dt <= 0.0) r.fail("dt", fmt::format("must be positive, got {}", s.dt));
   s.start = r.vector<State>(r.member(j, "", "start"), "start", kMaxStateDim);

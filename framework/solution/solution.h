@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,17 @@ struct Solution {
   double time_s = 0.0;        // planning, from the start of the clock
   double setup_time_s = 0.0;  // optional: bundle loading and indexing before the clock
   double cost = 0.0;  // (x, y) distance travelled, summed over integration steps
+  // The file's travel_time_s as read (a writer records travelTime(solution), in seconds, the
+  // unit dynobench and iDb-A* report); validateSolution checks it against the segments.
+  std::optional<double> recorded_travel_time_s;
   double dt = 0.1;
   State start;
   std::vector<Segment> segments;
   nlohmann::json statistics = nlohmann::json::object();  // planner statistics, free-form
 };
+
+// The time the path takes to drive: its segments' durations summed, in seconds.
+double travelTime(const Solution& solution);
 
 nlohmann::json solutionToJson(const Solution& solution);
 // Numbers must be finite (time_s, cost and durations also non-negative, dt positive); unknown

@@ -1,5 +1,7 @@
 #include "framework/solution/solution_steps.h"
 
+#include <utility>
+
 #include <cmath>
 
 namespace bboe {
@@ -27,6 +29,14 @@ Solution solutionFromControls(const State& start, const std::vector<Control>& co
   // Durations summed step by step drift in their last bits; the format wants whole steps.
   for (Segment& segment : s.segments) segment.duration = std::round(segment.duration / system.dt()) * system.dt();
   return s;
+}
+
+Solution withControls(const Solution& input, const std::vector<Control>& controls, const System& system) {
+  Solution out = input;
+  Solution path = solutionFromControls(input.start, controls, system, input.scenario);
+  out.segments = std::move(path.segments);
+  out.cost = path.cost;
+  return out;
 }
 
 std::vector<Control> stepControls(const Solution& solution, const System& system) {

@@ -61,7 +61,8 @@ class SolutionChecker {
       if (auto f = reintegrateSegment(static_cast<int>(i))) return f;
     }
     if (auto f = checkGoal()) return f;
-    return checkCost();
+    if (auto f = checkCost()) return f;
+    return checkTravelTime();
   }
 
   double recomputedCost() const { return cost_; }
@@ -166,6 +167,15 @@ class SolutionChecker {
   std::optional<Failure> checkCost() const {
     if (std::abs(solution_.cost - cost_) <= kCostRelativeTolerance * cost_ + 1e-12) return std::nullopt;
     return Failure{-1, -1, fmt::format("recorded cost {} differs from the recomputed {}", solution_.cost, cost_)};
+  }
+
+  // Steps times dt, counted by the checker as it re-integrates.
+  std::optional<Failure> checkTravelTime() const {
+    if (!solution_.recorded_travel_time_s) return std::nullopt;
+    const double recomputed = steps_ * solution_.dt;
+    const double recorded = *solution_.recorded_travel_time_s;
+    if (std::abs(recorded - recomputed) <= kCostRelativeTolerance * recomputed + 1e-12) return std::nullopt;
+    return Failure{-1, -1, fmt::format("recorded travel time {} s differs from the {} steps' {} s", recorded, steps_, recomputed)};
   }
 
   const Scenario& scenario_;

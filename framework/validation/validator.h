@@ -26,7 +26,8 @@ inline constexpr double kEndStateTolerance = 1e-6;
 // re-integrates each segment from the previous recorded end, checking state bounds (angles
 // taken modulo 2 pi) and collision at every step, and the recorded end (kEndStateTolerance,
 // angles wrapped); the last end in the goal region (GoalRegion::contains, the planners' own
-// test); the recorded cost against the recomputed (x, y) path length (1e-6 relative). Only
+// test); the recorded cost against the recomputed (x, y) path length (1e-6 relative); a recorded travel
+// time against the steps times dt (1e-6 relative). Only
 // states at whole steps are checked, never between them.
 ValidationReport validateSolution(const Scenario& scenario, const Solution& solution);
 

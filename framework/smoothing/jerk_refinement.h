@@ -1,0 +1,34 @@
+#pragma once
+// A smoother speed profile than the time-optimal one, which is bang-bang: its path acceleration
+// jumps between the limits. Ceres minimises the squared changes of the path acceleration
+// (a discrete jerk) with every squared speed kept between the time-optimal one and that one
+// slowed by (1 + max_time_increase)^2, which bounds every interval's travel time, hence the
+// whole, by (1 + max_time_increase) times the optimum. Acceleration limits are hinge penalties
+// there; the time-optimal passes then cap the result back under every limit exactly.
+
+#include <vector>
+
+#include "framework/smoothing/speed_profile.h"
+
+namespace bboe {
+
+struct JerkRefinementOptions {
+  double max_time_increase = 0.05;  // fraction of the time-optimal travel time
+  int max_iterations = 25;          // Ceres iterations; fixed, so results do not depend on speed
+};
+
+struct RefinedProfile {
+  SpeedProfile profile;       // feasible under every limit (scaled by margin)
+  bool improved = false;      // false: the time-optimal profile is kept (refinement did not help)
+  double jerk_before = 0.0;   // sum of squared path-acceleration changes, time-optimal
+  double jerk_after = 0.0;    // and refined
+  double solve_time_s = 0.0;  // Ceres and the capping passes
+};
+
+RefinedProfile refineProfile(const SpeedProblem& problem, const SpeedProfile& time_optimal, double margin,
+                             const JerkRefinementOptions& options);
+
+// The sum of squared changes of the path acceleration between consecutive intervals.
+double profileJerk(const SpeedProblem& problem, const std::vector<double>& squared_speed);
+
+}  // namespace bboe

@@ -1,0 +1,46 @@
+#pragma once
+// Shortcuts: stretches of a solution's path replaced by shorter motions from the system's exact
+// steer (System::exactSteer), before time scaling. A replacement is checked after every
+// integration step, as the planners check theirs; once accepted, the rest of the path is
+// re-integrated open-loop from where the replacement ends and re-checked, goal included, since
+// the validator replays controls and a replacement ends on a path state only up to rounding.
+
+#include <cstdint>
+#include <string>
+
+#include "framework/scenario/scenario.h"
+#include "framework/solution/solution.h"
+
+namespace bboe {
+
+struct ShortcutOptions {
+  std::uint64_t seed = 1;
+  // A hard stop. Within it the result depends on the seed only; when it stops the attempts
+  // early, the report says so (and the result then depends on the machine's speed).
+  double time_budget_s = 0.05;
+  int max_attempts = 300;
+
+  // Throws InputError(source, field) for a non-finite or non-positive budget.
+  void check(const std::string& source) const;
+};
+
+struct ShortcutReport {
+  bool applied = false;       // at least one shortcut taken, and the result validated
+  std::string message;        // one line
+  int attempts = 0;
+  int accepted = 0;
+  bool budget_exhausted = false;
+  double path_length_before = 0.0;
+  double path_length_after = 0.0;
+  double time_s = 0.0;        // wall time (not written to the solution)
+};
+
+struct ShortcutResult {
+  Solution solution;  // shortened, or the input unchanged
+  ShortcutReport report;
+};
+
+// The input must pass validateSolution; the result always does.
+ShortcutResult shortcutSolution(const Scenario& scenario, const Solution& input, const ShortcutOptions& options);
+
+}  // namespace bboe

@@ -1,0 +1,68 @@
+// Time scaling alone, and with the jerk refinement, on diff_drive-like paths of 200, 2000 and
+// 20000 steps: random controls within the bounds, each held for 5-20 steps, as bundle edges are.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "framework/smoothing/jerk_refinement.h"
+#include "framework/smoothing/speed_profile.h"
+#include "framework/smoothing/time_optimal_profile.h"
+
+namespace bboe {
+namespace {
+
+SpeedProblem randomPath(int steps) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> rate(-0.5, 0.5);
+  std::uniform_int_distribution<int> hold(5, 20);
+  std::vector<std::vector<double>> controls;
+  while (static_cast<int>(controls.size()) < steps) {
+    const std::vector<double> u = {rate(rng), rate(rng)};
+    controls.insert(controls.end(), static_cast<std::size_t>(hold(rng)), u);
+  }
+  controls.resize(static_cast<std::size_t>(steps));
+  SpeedProblem p;
+  p.dt = 0.1;
+  p.max_acceleration = {0.25, 0.25};
+  const std::vector<double> rest = {0.0, 0.0};
+  for (int j = 0; j <= steps; ++j) {
+    p.tau.push_back(j * 0.1);
+    p.rate_in.push_back(j == 0 ? rest : controls[j - 1]);
+    p.rate_out.push_back(j == steps ? rest : controls[j]);
+    double speed = 20.0;
+    for (const auto* r : {&p.rate_in.back(), &p.rate_out.back()}) {
+      for (double v : *r) {
+        if (v != 0.0) speed = std::min(speed, 0.5 / std::abs(v));
+      }
+    }
+    p.max_speed.push_back(speed);
+  }
+  return p;
+}
+
+void BM_TimeOptimalProfile(benchmark::State& state) {
+  const SpeedProblem p = randomPath(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(timeOptimalProfile(p, 1.0).travel_time);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_TimeOptimalProfile)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+
+void BM_TimeOptimalProfileAndJerkRefinement(benchmark::State& state) {
+  const SpeedProblem p = randomPath(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const SpeedProfile optimal = timeOptimalProfile(p, 1.0);
+    benchmark::DoNotOptimize(refineProfile(p, optimal, 1.0, JerkRefinementOptions{}).profile.travel_time);
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_TimeOptimalProfileAndJerkRefinement)
+    ->Arg(200)
+    ->Arg(2000)
+    ->Arg(20000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+
+}  // namespace
+}  // namespace bboe

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,30 +14,81 @@ namespace {
 
 // How much more an acceleration overshoot (relative to its limit) costs than the jerk.
 constexpr double kPenaltyWeight = 1e3;
+// Acceleration bounds below this fraction of their limit at the time-optimal profile get no
+// penalty term: inside the box they stay slack, and the capping passes catch any that does not.
+constexpr double kActiveFraction = 0.5;
 // The refinement keeps time-optimal's travel time bound up to float rounding.
 constexpr double kTimeSlack = 1e-9;
 
 double pathAcceleration(double x0, double x1, double dtau) { return (x1 - x0) / (2.0 * dtau); }
 
-// The change of path acceleration between intervals j-1 and j (nodes j-1, j, j+1), scaled.
-struct AccelerationChange {
-  double dtau0, dtau1, scale;
-  template <typename T>
-  bool operator()(const T* x0, const T* x1, const T* x2, T* residual) const {
-    residual[0] = T(scale) * ((x2[0] - x1[0]) / T(2.0 * dtau1) - (x1[0] - x0[0]) / T(2.0 * dtau0));
-    return true;
+// Each squared speed lives in its box [low, high] through x = low + (high - low)(1 + tanh z)/2,
+// so Ceres solves an unconstrained problem (bound-constrained steps need many more
+// evaluations), started at z = 0, the middle of the box.
+struct Box {
+  double low, high;
+  double value(double z) const { return low + (high - low) * 0.5 * (1.0 + std::tanh(z)); }
+  double slope(double z) const {
+    const double t = std::tanh(z);
+    return (high - low) * 0.5 * (1.0 - t * t);
   }
 };
 
-// One channel's acceleration at one end of an interval beyond its limit.
-struct AccelerationExcess {
-  AccelerationBound bound;
-  template <typename T>
-  bool operator()(const T* x0, const T* x1, T* residual) const {
-    const T excess = abs(T(bound.alpha) * x0[0] + T(bound.beta) * x1[0]) - T(bound.limit);
-    residual[0] = excess > T(0.0) ? T(kPenaltyWeight) * excess / T(bound.limit) : T(0.0);
+// One block per interval j (nodes j, j+1, j+2): the change of path acceleration into interval
+// j+1, and the penalties of interval j's near-active acceleration bounds (and of interval j+1's
+// in the last block), so Ceres evaluates few, dense blocks.
+class IntervalCost final : public ceres::CostFunction {
+ public:
+  IntervalCost(const Box* boxes, double dtau0, double dtau1, double jerk_scale, std::vector<AccelerationBound> first,
+               std::vector<AccelerationBound> second)
+      : boxes_(boxes),
+        w0_(jerk_scale / (2.0 * dtau0)),
+        w1_(jerk_scale / (2.0 * dtau1)),
+        first_(std::move(first)),
+        second_(std::move(second)) {
+    mutable_parameter_block_sizes()->assign(3, 1);
+    set_num_residuals(static_cast<int>(1 + first_.size() + second_.size()));
+  }
+
+  bool Evaluate(double const* const* z, double* residuals, double** jacobians) const override {
+    double x[3], dx[3];
+    for (int i = 0; i < 3; ++i) {
+      x[i] = boxes_[i].value(z[i][0]);
+      dx[i] = boxes_[i].slope(z[i][0]);
+    }
+    double gradient[8][3] = {};
+    residuals[0] = w1_ * (x[2] - x[1]) - w0_ * (x[1] - x[0]);
+    gradient[0][0] = w0_;
+    gradient[0][1] = -w0_ - w1_;
+    gradient[0][2] = w1_;
+    int r = 1;
+    auto penalise = [&](const std::vector<AccelerationBound>& bounds, int a, int b) {
+      for (const AccelerationBound& bound : bounds) {
+        const double acc = bound.alpha * x[a] + bound.beta * x[b];
+        const double excess = std::abs(acc) - bound.limit;
+        const double weight = excess > 0.0 ? kPenaltyWeight / bound.limit : 0.0;
+        const double sign = acc < 0.0 ? -1.0 : 1.0;
+        residuals[r] = weight * std::max(excess, 0.0);
+        gradient[r][a] = weight * sign * bound.alpha;
+        gradient[r][b] = weight * sign * bound.beta;
+        ++r;
+      }
+    };
+    penalise(first_, 0, 1);
+    penalise(second_, 1, 2);
+    if (jacobians != nullptr) {
+      for (int i = 0; i < 3; ++i) {
+        if (jacobians[i] == nullptr) continue;
+        for (int k = 0; k < r; ++k) jacobians[i][k] = gradient[k][i] * dx[i];
+      }
+    }
     return true;
   }
+
+ private:
+  const Box* boxes_;  // the three nodes' boxes
+  double w0_, w1_;
+  std::vector<AccelerationBound> first_, second_;
 };
 
 }  // namespace
@@ -51,43 +103,41 @@ double profileJerk(const SpeedProblem& p, const std::vector<double>& x) {
   return total;
 }
 
-RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_optimal, double margin,
+RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_optimal,
                              const JerkRefinementOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t nodes = p.nodes();
-  RefinedProfile result{time_optimal, false, profileJerk(p, time_optimal.squared_speed), 0.0, 0.0};
+  const std::vector<double>& optimum = time_optimal.squared_speed;
+  RefinedProfile result{time_optimal, false, profileJerk(p, optimum), 0.0, 0.0};
   result.jerk_after = result.jerk_before;
-  if (nodes < 3) return result;
+  if (nodes < 3 || options.max_iterations == 0) return result;
 
-  std::vector<double> x = time_optimal.squared_speed;
   const double slowdown = 1.0 / ((1.0 + options.max_time_increase) * (1.0 + options.max_time_increase));
+  std::vector<Box> boxes(nodes);
+  for (std::size_t j = 0; j < nodes; ++j) boxes[j] = {optimum[j] * slowdown, optimum[j]};
   // Jerk residuals in units of the largest path acceleration, so the penalties weigh the same
   // on every path.
   double largest = 1e-12;
   for (std::size_t j = 0; j + 1 < nodes; ++j) {
-    largest = std::max(largest, std::abs(pathAcceleration(x[j], x[j + 1], p.tau[j + 1] - p.tau[j])));
+    largest = std::max(largest, std::abs(pathAcceleration(optimum[j], optimum[j + 1], p.tau[j + 1] - p.tau[j])));
   }
-  ceres::Problem problem;
-  for (std::size_t j = 1; j + 1 < nodes; ++j) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AccelerationChange, 1, 1, 1, 1>(new AccelerationChange{
-                                 p.tau[j] - p.tau[j - 1], p.tau[j + 1] - p.tau[j], 1.0 / largest}),
-                             nullptr, &x[j - 1], &x[j], &x[j + 1]);
-  }
-  for (std::size_t j = 0; j + 1 < nodes; ++j) {
-    forEachAccelerationBound(p, j, margin, [&](const AccelerationBound& b) {
-      if (b.limit <= 0.0) return;
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AccelerationExcess, 1, 1, 1>(new AccelerationExcess{b}),
-                               nullptr, &x[j], &x[j + 1]);
+  auto activeBounds = [&](std::size_t j) {
+    std::vector<AccelerationBound> active;
+    forEachAccelerationBound(p, j, [&](const AccelerationBound& b) {
+      const double a = b.alpha * optimum[j] + b.beta * optimum[j + 1];
+      if (b.limit > 0.0 && std::abs(a) >= kActiveFraction * b.limit) active.push_back(b);
     });
-  }
-  for (std::size_t j = 0; j < nodes; ++j) {
-    const double optimum = time_optimal.squared_speed[j];
-    if (optimum * slowdown >= optimum) {
-      problem.SetParameterBlockConstant(&x[j]);
-      continue;
-    }
-    problem.SetParameterLowerBound(&x[j], 0, optimum * slowdown);
-    problem.SetParameterUpperBound(&x[j], 0, optimum);
+    return active;
+  };
+  std::vector<double> z(nodes, 0.0);
+  ceres::Problem::Options problem_options;
+  problem_options.disable_all_safety_checks = true;  // every block is built right here
+  ceres::Problem problem(problem_options);
+  for (std::size_t j = 0; j + 2 < nodes; ++j) {
+    problem.AddResidualBlock(new IntervalCost(&boxes[j], p.tau[j + 1] - p.tau[j], p.tau[j + 2] - p.tau[j + 1],
+                                              1.0 / largest, activeBounds(j),
+                                              j + 3 == nodes ? activeBounds(j + 1) : std::vector<AccelerationBound>{}),
+                             nullptr, &z[j], &z[j + 1], &z[j + 2]);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -99,7 +149,9 @@ RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_opt
 
   // The penalties leave small overshoots; capping under the refined profile removes them.
   if (summary.IsSolutionUsable()) {
-    SpeedProfile capped = timeOptimalProfile(p, margin, x);
+    std::vector<double> x(nodes);
+    for (std::size_t j = 0; j < nodes; ++j) x[j] = boxes[j].value(z[j]);
+    SpeedProfile capped = timeOptimalProfile(p, x);
     const double jerk = profileJerk(p, capped.squared_speed);
     const double bound = time_optimal.travel_time * (1.0 + options.max_time_increase) * (1.0 + kTimeSlack);
     if (capped.travel_time <= bound && jerk < result.jerk_before) {

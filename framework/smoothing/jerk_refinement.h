@@ -14,18 +14,18 @@ namespace bboe {
 
 struct JerkRefinementOptions {
   double max_time_increase = 0.05;  // fraction of the time-optimal travel time
-  int max_iterations = 25;          // Ceres iterations; fixed, so results do not depend on speed
+  int max_iterations = 10;          // Ceres iterations; fixed, so results do not depend on speed
 };
 
 struct RefinedProfile {
-  SpeedProfile profile;       // feasible under every limit (scaled by margin)
+  SpeedProfile profile;       // feasible under every limit (scaled by the problem's limit_scale)
   bool improved = false;      // false: the time-optimal profile is kept (refinement did not help)
   double jerk_before = 0.0;   // sum of squared path-acceleration changes, time-optimal
   double jerk_after = 0.0;    // and refined
   double solve_time_s = 0.0;  // Ceres and the capping passes
 };
 
-RefinedProfile refineProfile(const SpeedProblem& problem, const SpeedProfile& time_optimal, double margin,
+RefinedProfile refineProfile(const SpeedProblem& problem, const SpeedProfile& time_optimal,
                              const JerkRefinementOptions& options);
 
 // The sum of squared changes of the path acceleration between consecutive intervals.

@@ -21,9 +21,13 @@ namespace bboe {
 
 namespace {
 
-// Rounding the profile to whole steps averages each step's velocity, which can add up to one
-// step's jump to an acceleration; each retry solves for a smaller fraction of the limits.
-constexpr std::array<double, 6> kAccelerationMargins = {1.0, 0.95, 0.85, 0.7, 0.5, 0.3};
+// Rounding the profile to whole steps averages each step's velocity, which can add a node's
+// velocity jump to a step's acceleration. Where a step overshoots, the limits near it are
+// lowered by kRepairFactor and the profile solved again, at most kMaxRepairs times; should the
+// result still not validate, all limits are lowered by the next global margin.
+constexpr std::array<double, 4> kGlobalMargins = {1.0, 0.8, 0.6, 0.4};
+constexpr int kMaxRepairs = 30;
+constexpr double kRepairFactor = 0.8;
 // Float slack when checking the re-integrated accelerations against the limits.
 constexpr double kLimitTolerance = 1e-9;
 
@@ -83,43 +87,116 @@ nlohmann::json reportToJson(const SmoothingReport& r) {
   return j;
 }
 
+std::vector<double> speedsOf(const SpeedProfile& profile) {
+  std::vector<double> speed(profile.squared_speed.size());
+  std::transform(profile.squared_speed.begin(), profile.squared_speed.end(), speed.begin(),
+                 [](double x) { return std::sqrt(x); });
+  return speed;
+}
+
+// A profile rounded to whole steps: its times, controls and the step boundaries where a
+// velocity changes faster than its channel's limit (history index k: between instants k-1, k).
+struct Retimed {
+  StepTimes times;
+  std::vector<Control> controls;
+  std::vector<std::size_t> overshoots;
+};
+
+Retimed retime(const System& system, const InputPath& path, const VelocityLayout& layout, const SpeedProblem& problem,
+               const SpeedProfile& profile) {
+  Retimed r;
+  r.times = sampleSteps(problem.tau, speedsOf(profile), path.dt);
+  r.controls = retimedControls(system, path, layout, r.times);
+  Solution probe;
+  probe.dt = path.dt;
+  probe.start = path.states.front();
+  for (const Control& u : r.controls) probe.segments.push_back({u, path.dt, {}});
+  const std::vector<std::vector<double>> history = velocityHistory(system, layout, probe);
+  for (std::size_t k = 1; k < history.size(); ++k) {
+    for (std::size_t c = 0; c < layout.channels.size(); ++c) {
+      const double limit = layout.channels[c].max_acceleration * path.dt * (1.0 + kLimitTolerance);
+      if (std::abs(history[k][c] - history[k - 1][c]) > limit) {
+        r.overshoots.push_back(k);
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+// Lowers the limits at the nodes whose path stretch the overshooting steps cover.
+void lowerLimitsNear(SpeedProblem& problem, const Retimed& r) {
+  const std::size_t last = r.times.tau.size() - 1;
+  for (std::size_t k : r.overshoots) {
+    // Instant k lies between steps k-1 and k (first-order histories start at rest before step 0).
+    const double from = r.times.tau[std::min(k >= 2 ? k - 2 : 0, last)];
+    const double to = r.times.tau[std::min(k + 1, last)];
+    auto first = std::lower_bound(problem.tau.begin(), problem.tau.end(), from);
+    auto end = std::upper_bound(problem.tau.begin(), problem.tau.end(), to);
+    if (first != problem.tau.begin()) --first;
+    if (end != problem.tau.end()) ++end;
+    for (auto it = first; it != end; ++it) problem.limit_scale[static_cast<std::size_t>(it - problem.tau.begin())] *= kRepairFactor;
+  }
+}
+
 // Time scaling of a valid solution; `report` already holds the before figures.
 SmoothingResult timeScale(const Scenario& scenario, const Solution& input, const SmoothingOptions& options,
                           SmoothingReport report) {
   const System& system = *scenario.system;
   const VelocityLayout layout = velocityLayout(system);
   const InputPath path = unrollSolution(system, input);
-  const SpeedProblem problem = speedProblemFor(path, layout);
+  SpeedProblem problem = speedProblemFor(path, layout);
   SmoothingResult result{input, std::move(report)};
   SmoothingReport& r = result.report;
   if (auto frozen = frozenChannelMoved(problem, layout)) {
     r.message = fmt::format("input unchanged: {}", *frozen);
     return result;
   }
+  auto timed = [&](double& total, auto work) {
+    const auto started = Clock::now();
+    auto value = work();
+    total += secondsSince(started);
+    return value;
+  };
   std::string last_failure = "no attempt";
-  for (double margin : kAccelerationMargins) {
-    const auto scaling_started = Clock::now();
-    const SpeedProfile optimal = timeOptimalProfile(problem, margin);
-    r.scaling_time_s += secondsSince(scaling_started);
-    if (margin == kAccelerationMargins.front()) r.time_optimal_travel_time = optimal.travel_time;
-    if (!std::isfinite(optimal.travel_time)) {
-      last_failure = "the time-optimal profile stops on the path";
+  for (double margin : kGlobalMargins) {
+    problem.limit_scale.assign(problem.nodes(), margin);
+    SpeedProfile optimal = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem); });
+    if (margin == kGlobalMargins.front()) r.time_optimal_travel_time = optimal.travel_time;
+    Retimed retimed = retime(system, path, layout, problem, optimal);
+    for (int repair = 0; repair < kMaxRepairs && !retimed.overshoots.empty(); ++repair) {
+      lowerLimitsNear(problem, retimed);
+      optimal = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem); });
+      retimed = retime(system, path, layout, problem, optimal);
+    }
+    if (!retimed.overshoots.empty() || !std::isfinite(optimal.travel_time)) {
+      last_failure = "the retimed steps still break an acceleration limit";
       continue;
     }
-    // The refined profile first; where it cannot be followed, the time-optimal one at this margin.
-    std::vector<std::pair<SpeedProfile, bool>> profiles;
+    // The refined profile first; where its steps overshoot or it does not validate, the
+    // time-optimal one.
+    std::vector<std::pair<SpeedProfile, Retimed>> candidates;
     if (options.refine) {
-      RefinedProfile refined = refineProfile(problem, optimal, margin, options.refinement);
+      RefinedProfile refined = refineProfile(problem, optimal, options.refinement);
       r.refinement_time_s += refined.solve_time_s;
-      if (refined.improved) profiles.emplace_back(std::move(refined.profile), true);
+      if (refined.improved) {
+        // The same repair, capping under the refined profile instead of solving again.
+        Retimed steps = retime(system, path, layout, problem, refined.profile);
+        for (int repair = 0; repair < kMaxRepairs && !steps.overshoots.empty(); ++repair) {
+          lowerLimitsNear(problem, steps);
+          refined.profile = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem, refined.profile.squared_speed); });
+          steps = retime(system, path, layout, problem, refined.profile);
+        }
+        const double bound = optimal.travel_time * (1.0 + options.refinement.max_time_increase) * (1.0 + 1e-9);
+        if (steps.overshoots.empty() && refined.profile.travel_time <= bound) {
+          candidates.emplace_back(std::move(refined.profile), std::move(steps));
+        }
+      }
     }
-    profiles.emplace_back(optimal, false);
-    for (const auto& [profile, is_refined] : profiles) {
-      std::vector<double> speed(profile.squared_speed.size());
-      std::transform(profile.squared_speed.begin(), profile.squared_speed.end(), speed.begin(),
-                     [](double x) { return std::sqrt(x); });
-      const StepTimes times = sampleSteps(problem.tau, speed, path.dt);
-      Solution candidate = withControls(input, retimedControls(system, path, layout, times), system);
+    candidates.emplace_back(std::move(optimal), std::move(retimed));
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const auto& [profile, steps] = candidates[i];
+      Solution candidate = withControls(input, steps.controls, system);
       const ValidationReport check = validateSolution(scenario, candidate);
       if (!check.valid) {
         last_failure = fmt::format("the retimed path is not valid ({})", check.verdict);
@@ -131,7 +208,7 @@ SmoothingResult timeScale(const Scenario& scenario, const Solution& input, const
         continue;
       }
       r.smoothed = true;
-      r.refined = is_refined;
+      r.refined = options.refine && candidates.size() == 2 && i == 0;
       r.acceleration_margin = margin;
       r.refined_travel_time = profile.travel_time;
       r.peak_acceleration_after = peaks;

@@ -44,7 +44,7 @@ SpeedProblem randomPath(int steps) {
 
 void BM_TimeOptimalProfile(benchmark::State& state) {
   const SpeedProblem p = randomPath(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(timeOptimalProfile(p, 1.0).travel_time);
+  for (auto _ : state) benchmark::DoNotOptimize(timeOptimalProfile(p).travel_time);
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_TimeOptimalProfile)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
@@ -52,8 +52,8 @@ BENCHMARK(BM_TimeOptimalProfile)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmar
 void BM_TimeOptimalProfileAndJerkRefinement(benchmark::State& state) {
   const SpeedProblem p = randomPath(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    const SpeedProfile optimal = timeOptimalProfile(p, 1.0);
-    benchmark::DoNotOptimize(refineProfile(p, optimal, 1.0, JerkRefinementOptions{}).profile.travel_time);
+    const SpeedProfile optimal = timeOptimalProfile(p);
+    benchmark::DoNotOptimize(refineProfile(p, optimal, JerkRefinementOptions{}).profile.travel_time);
   }
   state.SetComplexityN(state.range(0));
 }

@@ -13,7 +13,8 @@ constexpr double kMinSpeed = 1e-4;
 
 }  // namespace
 
-double maxSquaredSpeed(const SpeedProblem& p, std::size_t node, double margin) {
+double maxSquaredSpeed(const SpeedProblem& p, std::size_t node) {
+  const double margin = p.scaleAt(node);
   double speed = p.max_speed[node];
   for (std::size_t c = 0; c < p.channels(); ++c) {
     const double jump = std::abs(p.rate_out[node][c] - p.rate_in[node][c]);
@@ -31,10 +32,10 @@ double profileTravelTime(const SpeedProblem& p, const std::vector<double>& x) {
   return total;
 }
 
-double worstAccelerationRatio(const SpeedProblem& p, const std::vector<double>& x, double margin) {
+double worstAccelerationRatio(const SpeedProblem& p, const std::vector<double>& x) {
   double worst = 0.0;
   for (std::size_t j = 0; j + 1 < p.nodes(); ++j) {
-    forEachAccelerationBound(p, j, margin, [&](const AccelerationBound& b) {
+    forEachAccelerationBound(p, j, [&](const AccelerationBound& b) {
       const double a = std::abs(b.alpha * x[j] + b.beta * x[j + 1]);
       worst = std::max(worst, b.limit > 0.0 ? a / b.limit : (a > 0.0 ? std::numeric_limits<double>::infinity() : 0.0));
     });

@@ -10,6 +10,7 @@
 // is then linear along the interval, so its extremes are at the two ends, and each is linear in
 // (x_j, x_{j+1}): the limits are exactly a few linear inequalities per interval.
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,8 +27,13 @@ struct SpeedProblem {
   std::vector<double> max_speed;               // per node, from the velocity bounds
   std::vector<double> max_acceleration;        // per channel
   double dt = 0.1;                             // a velocity jump at a node is taken within one step
+  // Per node, the fraction of the limits in force there (its jump allowance, and the
+  // acceleration of the intervals beside it); empty: the full limits everywhere. Retiming into
+  // whole steps lowers it where the steps' averaging would overshoot.
+  std::vector<double> limit_scale;
 
   std::size_t nodes() const { return tau.size(); }
+  double scaleAt(std::size_t node) const { return limit_scale.empty() ? 1.0 : limit_scale[node]; }
   std::size_t channels() const { return max_acceleration.size(); }
 };
 
@@ -39,10 +45,11 @@ struct AccelerationBound {
 };
 
 // Calls visit(AccelerationBound) for both ends of interval j and every channel, with the
-// limits scaled by margin.
+// limits scaled as limit_scale says.
 template <typename Visit>
-void forEachAccelerationBound(const SpeedProblem& p, std::size_t j, double margin, Visit visit) {
+void forEachAccelerationBound(const SpeedProblem& p, std::size_t j, Visit visit) {
   const double dtau = p.tau[j + 1] - p.tau[j];
+  const double margin = std::min(p.scaleAt(j), p.scaleAt(j + 1));
   for (std::size_t c = 0; c < p.channels(); ++c) {
     const double r0 = p.rate_out[j][c], r1 = p.rate_in[j + 1][c];
     const double limit = margin * p.max_acceleration[c];
@@ -52,16 +59,16 @@ void forEachAccelerationBound(const SpeedProblem& p, std::size_t j, double margi
 }
 
 // The largest squared speed at a node: its velocity bounds, and the one-step allowance for the
-// jump rate_out - rate_in there (scaled by margin). Never below a crawl, so that every
+// jump rate_out - rate_in there (scaled by limit_scale). Never below a crawl, so that every
 // interval's travel time stays finite.
-double maxSquaredSpeed(const SpeedProblem& p, std::size_t node, double margin);
+double maxSquaredSpeed(const SpeedProblem& p, std::size_t node);
 
 // The time to travel the path at the nodes' squared speeds (constant dx/dtau per interval).
 double profileTravelTime(const SpeedProblem& p, const std::vector<double>& squared_speed);
 
 // The largest |acceleration| / limit over every channel and interval: at most 1 when the profile
-// keeps every limit (scaled by margin).
-double worstAccelerationRatio(const SpeedProblem& p, const std::vector<double>& squared_speed, double margin);
+// keeps every limit (scaled by limit_scale).
+double worstAccelerationRatio(const SpeedProblem& p, const std::vector<double>& squared_speed);
 
 struct SpeedProfile {
   std::vector<double> squared_speed;  // per node

@@ -19,11 +19,11 @@ struct IntervalBounds {
   std::vector<Line> lower, upper;
   double max_x = kInfinity;
 
-  void build(const SpeedProblem& p, std::size_t j, double margin, double max_y) {
+  void build(const SpeedProblem& p, std::size_t j, double max_y) {
     lower.assign(1, {0.0, 0.0});
     upper.assign(1, {max_y, 0.0});
     max_x = kInfinity;
-    forEachAccelerationBound(p, j, margin, [&](const AccelerationBound& b) {
+    forEachAccelerationBound(p, j, [&](const AccelerationBound& b) {
       if (b.beta == 0.0) {
         if (b.alpha != 0.0) max_x = std::min(max_x, b.limit / std::abs(b.alpha));
         return;
@@ -64,17 +64,17 @@ struct IntervalBounds {
 
 }  // namespace
 
-SpeedProfile timeOptimalProfile(const SpeedProblem& p, double margin, const std::vector<double>& ceiling) {
+SpeedProfile timeOptimalProfile(const SpeedProblem& p, const std::vector<double>& ceiling) {
   const std::size_t nodes = p.nodes();
   std::vector<double> cap(nodes);
   for (std::size_t j = 0; j < nodes; ++j) {
-    cap[j] = maxSquaredSpeed(p, j, margin);
+    cap[j] = maxSquaredSpeed(p, j);
     if (!ceiling.empty()) cap[j] = std::min(cap[j], ceiling[j]);
   }
   // Backward: cap[j] becomes the largest squared speed at j from which the end is reachable.
   IntervalBounds bounds;
   for (std::size_t j = nodes - 1; j-- > 0;) {
-    bounds.build(p, j, margin, cap[j + 1]);
+    bounds.build(p, j, cap[j + 1]);
     cap[j] = bounds.largestStart(cap[j]);
   }
   // Forward: as fast as the controllable caps allow.
@@ -82,7 +82,7 @@ SpeedProfile timeOptimalProfile(const SpeedProblem& p, double margin, const std:
   profile.squared_speed.resize(nodes);
   profile.squared_speed[0] = cap[0];
   for (std::size_t j = 0; j + 1 < nodes; ++j) {
-    bounds.build(p, j, margin, cap[j + 1]);
+    bounds.build(p, j, cap[j + 1]);
     profile.squared_speed[j + 1] = bounds.largestEnd(profile.squared_speed[j]);
   }
   profile.travel_time = profileTravelTime(p, profile.squared_speed);

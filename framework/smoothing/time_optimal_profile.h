@@ -13,10 +13,9 @@
 namespace bboe {
 
 // Rest to rest as the problem states it (its rates are zero before the first node and after
-// the last), under every limit scaled by `margin`. A non-empty `ceiling` caps each node's
+// the last), under every limit (scaled by the problem's limit_scale). A non-empty `ceiling` caps each node's
 // squared speed further: the profile is then the fastest one below it (how a refined profile
 // is made feasible again).
-SpeedProfile timeOptimalProfile(const SpeedProblem& problem, double margin,
-                                const std::vector<double>& ceiling = {});
+SpeedProfile timeOptimalProfile(const SpeedProblem& problem, const std::vector<double>& ceiling = {});
 
 }  // namespace bboe

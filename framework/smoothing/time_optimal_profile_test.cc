@@ -53,12 +53,12 @@ TEST(TimeOptimalProfile, StraightLineMatchesTheClosedFormBangBangTime) {
   const double a = 0.25, v_max = 0.5;
   for (int steps : {10, 40, 80, 200}) {
     const SpeedProblem p = firstOrderProblem(std::vector<std::vector<double>>(steps, {0.5}), v_max, {a});
-    const SpeedProfile profile = timeOptimalProfile(p, 1.0);
+    const SpeedProfile profile = timeOptimalProfile(p);
     const double expected = bangBangTime(0.5 * steps * kDt, a * kDt, v_max, a);
     // The profile keeps dx/dtau constant per interval, so a switch inside one costs a little.
     EXPECT_GE(profile.travel_time, expected * (1.0 - 1e-9)) << steps;
     EXPECT_LE(profile.travel_time, expected * 1.002) << steps;
-    EXPECT_LE(worstAccelerationRatio(p, profile.squared_speed, 1.0), 1.0 + 1e-9);
+    EXPECT_LE(worstAccelerationRatio(p, profile.squared_speed), 1.0 + 1e-9);
   }
 }
 
@@ -67,7 +67,7 @@ TEST(TimeOptimalProfile, StraightLineMatchesTheClosedFormBangBangTime) {
 TEST(TimeOptimalProfile, ArcMatchesTheClosedFormUnderTheAngularLimit) {
   const double alpha = 0.25, w_max = 0.5;
   const SpeedProblem p = firstOrderProblem(std::vector<std::vector<double>>(60, {0.2, 0.5}), 0.5, {0.25, alpha});
-  const SpeedProfile profile = timeOptimalProfile(p, 1.0);
+  const SpeedProfile profile = timeOptimalProfile(p);
   const double expected = bangBangTime(0.5 * 6.0, alpha * kDt, w_max, alpha);
   EXPECT_GE(profile.travel_time, expected * (1.0 - 1e-9));
   EXPECT_LE(profile.travel_time, expected * 1.002);
@@ -79,10 +79,10 @@ TEST(TimeOptimalProfile, EveryLimitHoldsAndTheEndsAreWithinOneStepOfRest) {
   std::vector<std::vector<double>> steps;
   for (int k = 0; k < 300; ++k) steps.push_back({rate(rng), rate(rng)});
   const SpeedProblem p = firstOrderProblem(steps, 0.5, {0.25, 0.25});
-  const SpeedProfile profile = timeOptimalProfile(p, 1.0);
-  EXPECT_LE(worstAccelerationRatio(p, profile.squared_speed, 1.0), 1.0 + 1e-9);
+  const SpeedProfile profile = timeOptimalProfile(p);
+  EXPECT_LE(worstAccelerationRatio(p, profile.squared_speed), 1.0 + 1e-9);
   for (std::size_t j = 0; j < p.nodes(); ++j) {
-    EXPECT_LE(profile.squared_speed[j], maxSquaredSpeed(p, j, 1.0) * (1.0 + 1e-12)) << j;
+    EXPECT_LE(profile.squared_speed[j], maxSquaredSpeed(p, j) * (1.0 + 1e-12)) << j;
   }
   // The first and last velocities are reached from and left to rest within one step.
   for (std::size_t c = 0; c < 2; ++c) {
@@ -158,7 +158,7 @@ TEST(TimeOptimalProfile, MatchesABruteForceDynamicProgramOnSmallPaths) {
       for (int k = 0; k < hold; ++k) steps.push_back(u);
     }
     const SpeedProblem p = firstOrderProblem(steps, 0.5, {0.25, 0.25});
-    const double passes = timeOptimalProfile(p, 1.0).travel_time;
+    const double passes = timeOptimalProfile(p).travel_time;
     const double reference = bruteForceTime(p, 0.5, 600);
     EXPECT_LE(passes, reference * (1.0 + 1e-9)) << trial;  // nothing feasible is faster
     EXPECT_LE(reference, passes * 1.01) << trial;           // and the grid converges to it
@@ -190,7 +190,7 @@ TEST(TimeOptimalProfile, MatchesABruteForceDynamicProgramOnASecondOrderPath) {
     }
     p.max_speed.push_back(speed);
   }
-  const double passes = timeOptimalProfile(p, 1.0).travel_time;
+  const double passes = timeOptimalProfile(p).travel_time;
   const double reference = bruteForceTime(p, 0.5, 1500);
   EXPECT_LE(passes, reference * (1.0 + 1e-9));
   EXPECT_LE(reference, passes * 1.01);
@@ -198,19 +198,19 @@ TEST(TimeOptimalProfile, MatchesABruteForceDynamicProgramOnASecondOrderPath) {
 
 TEST(JerkRefinement, StaysWithinTheTimeBoundAndEveryLimitAndIsSmoother) {
   const SpeedProblem p = firstOrderProblem(std::vector<std::vector<double>>(200, {0.5, 0.1}), 0.5, {0.25, 0.25});
-  const SpeedProfile optimal = timeOptimalProfile(p, 1.0);
-  const RefinedProfile refined = refineProfile(p, optimal, 1.0, JerkRefinementOptions{0.05, 25});
+  const SpeedProfile optimal = timeOptimalProfile(p);
+  const RefinedProfile refined = refineProfile(p, optimal, JerkRefinementOptions{0.05, 25});
   ASSERT_TRUE(refined.improved);
   EXPECT_LE(refined.profile.travel_time, optimal.travel_time * 1.05 * (1.0 + 1e-9));
   EXPECT_GE(refined.profile.travel_time, optimal.travel_time * (1.0 - 1e-12));
-  EXPECT_LE(worstAccelerationRatio(p, refined.profile.squared_speed, 1.0), 1.0 + 1e-9);
+  EXPECT_LE(worstAccelerationRatio(p, refined.profile.squared_speed), 1.0 + 1e-9);
   EXPECT_LT(refined.jerk_after, refined.jerk_before);
 }
 
 TEST(JerkRefinement, ZeroIncreaseKeepsTheTimeOptimalProfile) {
   const SpeedProblem p = firstOrderProblem(std::vector<std::vector<double>>(50, {0.5, 0.0}), 0.5, {0.25, 0.25});
-  const SpeedProfile optimal = timeOptimalProfile(p, 1.0);
-  const RefinedProfile refined = refineProfile(p, optimal, 1.0, JerkRefinementOptions{0.0, 25});
+  const SpeedProfile optimal = timeOptimalProfile(p);
+  const RefinedProfile refined = refineProfile(p, optimal, JerkRefinementOptions{0.0, 25});
   EXPECT_NEAR(refined.profile.travel_time, optimal.travel_time, optimal.travel_time * 1e-9);
 }
 

@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Smoothing benchmark on fixed inputs: `bboe smooth` on every saved solution of
+experiments/smoothing/inputs/ (20 bboe solutions per shipped scenario), without and with
+shortcuts; per scenario, the median times, travel times and path lengths, as a markdown table.
+
+    experiments/smoothing/bench_smoothing.py BBOE_BINARY [--shortcut-time S] [--out FILE.md]
+"""
+import argparse
+import json
+import pathlib
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+INPUTS = ROOT / "experiments" / "smoothing" / "inputs"
+SCENARIOS = ROOT / "experiments" / "scenarios"
+TIME_LINE = re.compile(r"time: scaling (\S+) s, refinement (\S+) s, smoothing (\S+) s, shortcuts (\S+) s")
+
+
+def smooth(binary, scenario, solution, extra):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = pathlib.Path(tmp) / "smoothed.json"
+        run = subprocess.run([binary, "smooth", str(scenario), str(solution), "--out", str(out), *extra],
+                             capture_output=True, text=True)
+        match = TIME_LINE.search(run.stdout)
+        if run.returncode not in (0, 1) or not match:
+            sys.exit(f"{solution}: bboe smooth failed ({run.returncode}): {run.stderr.strip() or run.stdout.strip()}")
+        result = json.loads(out.read_text())
+    report = result["statistics"].get("smoothing", {}) if run.returncode == 0 else {}
+    scaling, refinement, smoothing, shortcuts = (float(v) for v in match.groups())
+    return {"smoothed": run.returncode == 0, "scaling": scaling, "refinement": refinement,
+            "smoothing": smoothing, "shortcuts": shortcuts, "report": report,
+            "message": run.stdout.splitlines()[0] if run.stdout else ""}
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("binary")
+    parser.add_argument("--shortcut-time", default="0.05")
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    scenarios = sorted({p.name.rsplit("_seed", 1)[0] for p in INPUTS.glob("*.json")},
+                       key=lambda s: ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"].index(s)
+                       if s in ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"] else 99)
+    lines = ["| scenario | paths | smoothed | smoothing ms (median) | scaling ms | refinement ms | "
+             "travel time s before | time-optimal s | after s | smoothed + shortcuts | shortcut ms | "
+             "length m before | after shortcuts | cut (median) | unchanged |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name in scenarios:
+        scenario = SCENARIOS / f"{name}.yaml"
+        files = sorted(INPUTS.glob(f"{name}_seed*.json"), key=lambda p: int(p.stem.rsplit("seed", 1)[1]))
+        plain = [smooth(args.binary, scenario, f, []) for f in files]
+        cut = [smooth(args.binary, scenario, f, ["--shortcut", "--shortcut-time", args.shortcut_time, "--seed", "1"])
+               for f in files]
+        before = [json.loads(f.read_text()) for f in files]
+        ok = [r for r in plain if r["smoothed"]]
+        ok_cut = [r for r in cut if r["smoothed"]]
+        cuts = [1.0 - r["report"]["path_length_after"] / r["report"]["path_length_before"] for r in ok_cut]
+        unchanged = sorted({r["message"] for r in plain + cut if not r["smoothed"]})
+        lines.append(
+            f"| {name} | {len(files)} | {len(ok)} | {median([r['smoothing'] * 1e3 for r in plain]):.2f} | "
+            f"{median([r['scaling'] * 1e3 for r in plain]):.3f} | {median([r['refinement'] * 1e3 for r in plain]):.2f} | "
+            f"{median([sum(s['duration'] for s in b['segments']) for b in before]):.1f} | "
+            f"{median([r['report']['time_optimal_travel_time'] for r in ok]):.1f} | "
+            f"{median([r['report']['travel_time_after'] for r in ok]):.1f} | {len(ok_cut)} | "
+            f"{median([r['shortcuts'] * 1e3 for r in cut]):.1f} | {median([b['cost'] for b in before]):.2f} | "
+            f"{median([r['report']['path_length_after'] for r in ok_cut]):.2f} | {100 * median(cuts):.1f} % | "
+            f"{'; '.join(unchanged) if unchanged else 'none'} |")
+    text = "\n".join(lines) + "\n"
+    if args.out:
+        pathlib.Path(args.out).write_text(text)
+    print(text, end="")
+
+
+if __name__ == "__main__":
+    main()

@@ -22,7 +22,7 @@ add_library(bboe_strategies STATIC
   register_builtins.cc
 )
 target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems bboe_solution
-                      PRIVATE Ceres::ceres)
+                      bboe_steering)
 
 if(BBOE_HAVE_OMPL)
   add_subdirectory(ompl)

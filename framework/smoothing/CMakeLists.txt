@@ -7,10 +7,11 @@ add_library(bboe_smoothing STATIC
   jerk_refinement.cc
   input_path.cc
   retiming.cc
+  step_rounding.cc
   shortcut.cc
   smoother.cc
 )
-target_link_libraries(bboe_smoothing PUBLIC bboe_solution bboe_scenario bboe_validation bboe_systems bboe_world
+target_link_libraries(bboe_smoothing PUBLIC bboe_solution bboe_scenario bboe_validation bboe_systems bboe_world bboe_steering
                       PRIVATE Ceres::ceres fmt::fmt)
 
 bboe_add_gtest(smoother_test SOURCES smoother_test.cc LIBS bboe_smoothing)

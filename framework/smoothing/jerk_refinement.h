@@ -14,7 +14,8 @@ namespace bboe {
 
 struct JerkRefinementOptions {
   double max_time_increase = 0.05;  // fraction of the time-optimal travel time
-  int max_iterations = 10;          // Ceres iterations; fixed, so results do not depend on speed
+  int max_iterations = 5;           // Ceres iterations (5 and 10 gave the same travel times on hard,
+                                    // very_hard and medium); fixed, so results do not depend on speed
 };
 
 struct RefinedProfile {

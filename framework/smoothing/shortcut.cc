@@ -10,6 +10,7 @@
 
 #include "framework/core/input_error.h"
 #include "framework/solution/solution_steps.h"
+#include "framework/steering/optimized_steer.h"
 #include "framework/validation/validator.h"
 #include "framework/world/state_validity_checker.h"
 
@@ -19,6 +20,13 @@ namespace {
 
 // A shortcut must shorten the path by more than float noise to be worth taking.
 constexpr double kMinGain = 1e-6;
+// An optimised steer spans at most this many steps (its cost grows with the square), takes
+// kOptimizedTimeShare of the stretch's steps, and must end this close to the path state it
+// rejoins (system distance); the rest is re-integrated from where it really ends.
+constexpr std::size_t kMaxOptimizedStretch = 40;
+constexpr double kOptimizedTimeShare = 0.6;
+constexpr int kOptimizedIterations = 30;
+constexpr double kJoinTolerance = 1e-3;
 
 // The path as per-step controls and the states they pass through, with its length so far.
 class SteppedPath {
@@ -35,7 +43,8 @@ class SteppedPath {
   const std::vector<Control>& controls() const { return controls_; }
 
   // Replaces steps [i, j) by `replacement`, then re-integrates everything after it; false (the
-  // path unchanged) when a state on the way is invalid or the end misses the goal.
+  // path unchanged) when a state on the way is invalid, the end misses the goal, or the path
+  // is not shorter.
   bool splice(std::size_t i, std::size_t j, const std::vector<Control>& replacement, const Scenario& scenario,
               const StateValidityChecker& checker, ValidityWorkspace& ws) {
     const System& system = checker.system();
@@ -49,6 +58,9 @@ class SteppedPath {
       if (!checker.isValid(states.back(), ws)) return false;
     }
     if (!scenario.goal.contains(states.back())) return false;
+    double length = 0.0;
+    for (std::size_t k = 0; k + 1 < states.size(); ++k) length += System::positionDistance(states[k], states[k + 1]);
+    if (length + kMinGain >= this->length()) return false;  // an optimised steer may wander
     controls_ = std::move(controls);
     states_ = std::move(states);
     measure();
@@ -101,28 +113,33 @@ ShortcutResult shortcutSolution(const Scenario& scenario, const Solution& input,
     return result;
   }
   SteppedPath path(system, input);
-  if (path.steps() >= 2 && !system.exactSteer(path.state(0), path.state(path.steps()))) {
-    report.message = fmt::format("no shortcut: {} has no exact steer", system.name());
-    report.time_s = elapsed();
-    return result;
-  }
+  const bool exact = path.steps() >= 2 && system.exactSteer(path.state(0), path.state(path.steps())).has_value();
+  const int attempts = exact ? options.max_attempts : options.max_optimized_attempts;
   const StateValidityChecker checker(system, scenario.world);
   ValidityWorkspace ws;
   std::mt19937_64 rng(options.seed);
-  for (; report.attempts < options.max_attempts; ++report.attempts) {
+  for (; report.attempts < attempts; ++report.attempts) {
     if (elapsed() > options.time_budget_s) {
       report.budget_exhausted = true;
       break;
     }
     const std::size_t n = path.steps();
-    if (n < 2) break;
-    // A stretch [i, j) of at least two steps, uniformly among them.
+    if (n < 3) break;
+    // A stretch [i, j) of at least two steps, uniformly among them (shorter for optimised steers).
     const std::size_t i = std::uniform_int_distribution<std::size_t>(0, n - 2)(rng);
-    const std::size_t j = std::uniform_int_distribution<std::size_t>(i + 2, n)(rng);
+    const std::size_t longest = exact ? n : std::min(n, i + kMaxOptimizedStretch);
+    const std::size_t j = std::uniform_int_distribution<std::size_t>(i + 2, longest)(rng);
     const State& from = path.state(i);
     const State& to = path.state(j);
     if (System::positionDistance(from, to) + kMinGain >= path.length(i, j)) continue;
-    const std::optional<std::vector<Control>> steer = system.exactSteer(from, to);
+    std::optional<std::vector<Control>> steer;
+    if (exact) {
+      steer = system.exactSteer(from, to);
+    } else {
+      const int steps = std::max(1, static_cast<int>(std::lround(kOptimizedTimeShare * static_cast<double>(j - i))));
+      OptimizedSteer optimized = optimizeSteer(system, from, to, {steps, kOptimizedIterations, options.time_budget_s});
+      if (optimized.error <= kJoinTolerance) steer = std::move(optimized.controls);
+    }
     if (!steer || !replacementValid(checker, from, *steer, ws)) continue;
     if (path.splice(i, j, *steer, scenario, checker, ws)) ++report.accepted;
   }

@@ -1,6 +1,7 @@
 #pragma once
-// Shortcuts: stretches of a solution's path replaced by shorter motions from the system's exact
-// steer (System::exactSteer), before time scaling. A replacement is checked after every
+// Shortcuts: stretches of a solution's path replaced by shorter motions, before time scaling:
+// the system's exact steer where it has one (System::exactSteer), a short trajectory
+// optimisation (optimized_steer.h) elsewhere. A replacement is checked after every
 // integration step, as the planners check theirs; once accepted, the rest of the path is
 // re-integrated open-loop from where the replacement ends and re-checked, goal included, since
 // the validator replays controls and a replacement ends on a path state only up to rounding.
@@ -18,7 +19,8 @@ struct ShortcutOptions {
   // A hard stop. Within it the result depends on the seed only; when it stops the attempts
   // early, the report says so (and the result then depends on the machine's speed).
   double time_budget_s = 0.05;
-  int max_attempts = 300;
+  int max_attempts = 300;           // with an exact steer (microseconds each)
+  int max_optimized_attempts = 40;  // with an optimised one (milliseconds each)
 
   // Throws InputError(source, field) for a non-finite or non-positive budget.
   void check(const std::string& source) const;

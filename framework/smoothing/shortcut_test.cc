@@ -115,9 +115,26 @@ TEST(Shortcut, DiffDriveSteerLandsOnTheTargetState) {
   EXPECT_LT(system->difference(x, to).norm(), 1e-9);
 }
 
-TEST(Shortcut, SystemsWithoutAnExactSteerAreReturnedUnchanged) {
-  const auto system = builtinSystems().makeDefault("unicycle");
-  EXPECT_FALSE(system->exactSteer(State::Zero(5), State::Ones(5)));
+TEST(Shortcut, OnlyDiffDriveHasAnExactSteer) {
+  EXPECT_FALSE(builtinSystems().makeDefault("unicycle")->exactSteer(State::Zero(5), State::Ones(5)));
+  EXPECT_FALSE(builtinSystems().makeDefault("car_with_trailer")->exactSteer(State::Zero(4), State::Ones(4)));
+}
+
+// Systems without an exact steer shortcut through optimised steers: on saved bboe solutions of
+// the shipped scenes, the result validates and is never longer.
+TEST(Shortcut, OptimizedSteersValidateOnTheSecondOrderUnicycleAndTheCar) {
+  for (const char* name : {"unicycle", "car_with_trailer"}) {
+    const std::string root = BBOE_SOURCE_DIR;
+    const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", builtinSystems());
+    const Solution input = loadSolution(root + "/experiments/smoothing/inputs/" + name + "_seed1.json");
+    ShortcutOptions options;
+    options.time_budget_s = 600.0;
+    options.max_optimized_attempts = 30;
+    const ShortcutResult result = shortcutSolution(scenario, input, options);
+    EXPECT_EQ(result.report.attempts, 30) << name;
+    EXPECT_TRUE(validateSolution(scenario, result.solution).valid) << name << ": " << result.report.message;
+    EXPECT_LE(result.solution.cost, input.cost + 1e-9) << name;
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "framework/smoothing/input_path.h"
 #include "framework/smoothing/retiming.h"
 #include "framework/smoothing/speed_profile.h"
+#include "framework/smoothing/step_rounding.h"
 #include "framework/smoothing/time_optimal_profile.h"
 #include "framework/smoothing/velocity_layout.h"
 #include "framework/solution/solution_steps.h"
@@ -21,13 +22,19 @@ namespace bboe {
 
 namespace {
 
-// Rounding the profile to whole steps averages each step's velocity, which can add a node's
-// velocity jump to a step's acceleration. Where a step overshoots, the limits near it are
-// lowered by kRepairFactor and the profile solved again, at most kMaxRepairs times; should the
-// result still not validate, all limits are lowered by the next global margin.
+// Rounding to whole steps is repaired locally (step_rounding.h), up to kMaxRepairs rounds.
+// Where the rounded path collides (it leaves the input's path slightly where steps straddle a
+// control change), the limits near the collision are lowered by kCollisionFactor, up to
+// kMaxCollisionRepairs times. Should neither succeed, all limits are lowered by the next
+// global margin.
+// A step that takes a node's velocity jump also takes some of the acceleration beside it, so
+// jump nodes start at this share of the limits (0.5, 0.7 and 1.0 measured on hard, very_hard,
+// medium and easy: 0.7 gave the shortest travel times after repair).
+constexpr double kJumpShare = 0.7;
 constexpr std::array<double, 4> kGlobalMargins = {1.0, 0.8, 0.6, 0.4};
 constexpr int kMaxRepairs = 30;
-constexpr double kRepairFactor = 0.8;
+constexpr int kMaxCollisionRepairs = 8;
+constexpr double kCollisionFactor = 0.5;
 // Float slack when checking the re-integrated accelerations against the limits.
 constexpr double kLimitTolerance = 1e-9;
 
@@ -75,7 +82,9 @@ nlohmann::json reportToJson(const SmoothingReport& r) {
                       {"acceleration_limit", r.acceleration_limit},
                       {"peak_acceleration_before", r.peak_acceleration_before},
                       {"peak_acceleration_after", r.peak_acceleration_after},
-                      {"acceleration_margin", r.acceleration_margin}};
+                      {"acceleration_margin", r.acceleration_margin},
+                      {"repairs", r.repairs},
+                      {"collision_repairs", r.collision_repairs}};
   if (r.shortcut.attempts > 0 || !r.shortcut.message.empty()) {
     j["shortcut"] = {{"applied", r.shortcut.applied},
                      {"attempts", r.shortcut.attempts},
@@ -87,56 +96,13 @@ nlohmann::json reportToJson(const SmoothingReport& r) {
   return j;
 }
 
-std::vector<double> speedsOf(const SpeedProfile& profile) {
-  std::vector<double> speed(profile.squared_speed.size());
-  std::transform(profile.squared_speed.begin(), profile.squared_speed.end(), speed.begin(),
-                 [](double x) { return std::sqrt(x); });
-  return speed;
-}
-
-// A profile rounded to whole steps: its times, controls and the step boundaries where a
-// velocity changes faster than its channel's limit (history index k: between instants k-1, k).
-struct Retimed {
-  StepTimes times;
-  std::vector<Control> controls;
-  std::vector<std::size_t> overshoots;
-};
-
-Retimed retime(const System& system, const InputPath& path, const VelocityLayout& layout, const SpeedProblem& problem,
-               const SpeedProfile& profile) {
-  Retimed r;
-  r.times = sampleSteps(problem.tau, speedsOf(profile), path.dt);
-  r.controls = retimedControls(system, path, layout, r.times);
-  Solution probe;
-  probe.dt = path.dt;
-  probe.start = path.states.front();
-  for (const Control& u : r.controls) probe.segments.push_back({u, path.dt, {}});
-  const std::vector<std::vector<double>> history = velocityHistory(system, layout, probe);
-  for (std::size_t k = 1; k < history.size(); ++k) {
-    for (std::size_t c = 0; c < layout.channels.size(); ++c) {
-      const double limit = layout.channels[c].max_acceleration * path.dt * (1.0 + kLimitTolerance);
-      if (std::abs(history[k][c] - history[k - 1][c]) > limit) {
-        r.overshoots.push_back(k);
-        break;
-      }
-    }
+// The state index of a validation failure: steps before the failing segment plus its step.
+std::size_t failedInstant(const Solution& candidate, const ValidationReport& check) {
+  std::size_t instant = 0;
+  for (int i = 0; i < check.failed_segment; ++i) {
+    instant += static_cast<std::size_t>(std::lround(candidate.segments[static_cast<std::size_t>(i)].duration / candidate.dt));
   }
-  return r;
-}
-
-// Lowers the limits at the nodes whose path stretch the overshooting steps cover.
-void lowerLimitsNear(SpeedProblem& problem, const Retimed& r) {
-  const std::size_t last = r.times.tau.size() - 1;
-  for (std::size_t k : r.overshoots) {
-    // Instant k lies between steps k-1 and k (first-order histories start at rest before step 0).
-    const double from = r.times.tau[std::min(k >= 2 ? k - 2 : 0, last)];
-    const double to = r.times.tau[std::min(k + 1, last)];
-    auto first = std::lower_bound(problem.tau.begin(), problem.tau.end(), from);
-    auto end = std::upper_bound(problem.tau.begin(), problem.tau.end(), to);
-    if (first != problem.tau.begin()) --first;
-    if (end != problem.tau.end()) ++end;
-    for (auto it = first; it != end; ++it) problem.limit_scale[static_cast<std::size_t>(it - problem.tau.begin())] *= kRepairFactor;
-  }
+  return instant + static_cast<std::size_t>(std::max(check.failed_step, 0));
 }
 
 // Time scaling of a valid solution; `report` already holds the before figures.
@@ -146,80 +112,81 @@ SmoothingResult timeScale(const Scenario& scenario, const Solution& input, const
   const VelocityLayout layout = velocityLayout(system);
   const InputPath path = unrollSolution(system, input);
   SpeedProblem problem = speedProblemFor(path, layout);
+  const StepRounding rounding(system, path, layout);
   SmoothingResult result{input, std::move(report)};
   SmoothingReport& r = result.report;
   if (auto frozen = frozenChannelMoved(problem, layout)) {
     r.message = fmt::format("input unchanged: {}", *frozen);
     return result;
   }
-  auto timed = [&](double& total, auto work) {
-    const auto started = Clock::now();
-    auto value = work();
-    total += secondsSince(started);
-    return value;
+  auto solveTimed = [&](const std::vector<double>* ceiling) {
+    return [&r, ceiling](const SpeedProblem& p) {
+      const auto started = Clock::now();
+      SpeedProfile profile = ceiling ? timeOptimalProfile(p, *ceiling) : timeOptimalProfile(p);
+      r.scaling_time_s += secondsSince(started);
+      return profile;
+    };
   };
+  r.time_optimal_travel_time = solveTimed(nullptr)(problem).travel_time;  // full limits, nothing lowered
   std::string last_failure = "no attempt";
   for (double margin : kGlobalMargins) {
     problem.limit_scale.assign(problem.nodes(), margin);
-    SpeedProfile optimal = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem); });
-    if (margin == kGlobalMargins.front()) r.time_optimal_travel_time = optimal.travel_time;
-    Retimed retimed = retime(system, path, layout, problem, optimal);
-    for (int repair = 0; repair < kMaxRepairs && !retimed.overshoots.empty(); ++repair) {
-      lowerLimitsNear(problem, retimed);
-      optimal = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem); });
-      retimed = retime(system, path, layout, problem, optimal);
+    for (std::size_t j = 0; j < problem.nodes(); ++j) {
+      if (problem.rate_in[j] != problem.rate_out[j]) problem.limit_scale[j] *= kJumpShare;
     }
-    if (!retimed.overshoots.empty() || !std::isfinite(optimal.travel_time)) {
-      last_failure = "the retimed steps still break an acceleration limit";
-      continue;
-    }
-    // The refined profile first; where its steps overshoot or it does not validate, the
-    // time-optimal one.
-    std::vector<std::pair<SpeedProfile, Retimed>> candidates;
-    if (options.refine) {
-      RefinedProfile refined = refineProfile(problem, optimal, options.refinement);
-      r.refinement_time_s += refined.solve_time_s;
-      if (refined.improved) {
-        // The same repair, capping under the refined profile instead of solving again.
-        Retimed steps = retime(system, path, layout, problem, refined.profile);
-        for (int repair = 0; repair < kMaxRepairs && !steps.overshoots.empty(); ++repair) {
-          lowerLimitsNear(problem, steps);
-          refined.profile = timed(r.scaling_time_s, [&] { return timeOptimalProfile(problem, refined.profile.squared_speed); });
-          steps = retime(system, path, layout, problem, refined.profile);
-        }
-        const double bound = optimal.travel_time * (1.0 + options.refinement.max_time_increase) * (1.0 + 1e-9);
-        if (steps.overshoots.empty() && refined.profile.travel_time <= bound) {
-          candidates.emplace_back(std::move(refined.profile), std::move(steps));
+    for (int collision_repair = 0; collision_repair <= kMaxCollisionRepairs; ++collision_repair) {
+      std::optional<RoundedProfile> optimal = rounding.withoutOvershoot(problem, solveTimed(nullptr), kMaxRepairs, r.repairs);
+      if (!optimal) {
+        last_failure = "the rounded steps still break an acceleration limit";
+        break;
+      }
+      // The refined profile first, capped and repaired the same way; then the time-optimal one.
+      std::vector<RoundedProfile> candidates;
+      if (options.refine) {
+        RefinedProfile refined = refineProfile(problem, optimal->profile, options.refinement);
+        r.refinement_time_s += refined.solve_time_s;
+        if (refined.improved) {
+          const std::vector<double> ceiling = refined.profile.squared_speed;
+          SpeedProblem lowered = problem;
+          std::optional<RoundedProfile> steps = rounding.withoutOvershoot(lowered, solveTimed(&ceiling), kMaxRepairs, r.repairs);
+          const double bound = optimal->profile.travel_time * (1.0 + options.refinement.max_time_increase) * (1.0 + 1e-9);
+          if (steps && steps->profile.travel_time <= bound) candidates.push_back(std::move(*steps));
         }
       }
-    }
-    candidates.emplace_back(std::move(optimal), std::move(retimed));
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      const auto& [profile, steps] = candidates[i];
-      Solution candidate = withControls(input, steps.controls, system);
-      const ValidationReport check = validateSolution(scenario, candidate);
-      if (!check.valid) {
-        last_failure = fmt::format("the retimed path is not valid ({})", check.verdict);
-        continue;
+      const bool has_refined = !candidates.empty();
+      candidates.push_back(std::move(*optimal));
+      std::optional<std::size_t> collision;
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        Solution candidate = withControls(input, candidates[i].controls, system);
+        const ValidationReport check = validateSolution(scenario, candidate);
+        if (!check.valid) {
+          last_failure = fmt::format("the retimed path is not valid ({})", check.verdict);
+          if (check.failed_segment >= 0 && !collision) collision = failedInstant(candidate, check);
+          continue;
+        }
+        const std::vector<double> peaks = peakAccelerations(system, layout, candidate);
+        if (!withinLimits(peaks, r.acceleration_limit) || !atRest(velocityHistory(system, layout, candidate))) {
+          last_failure = "the retimed path breaks an acceleration limit or does not end at rest";
+          continue;
+        }
+        r.smoothed = true;
+        r.refined = has_refined && i == 0;
+        r.acceleration_margin = margin;
+        r.collision_repairs = collision_repair;
+        r.refined_travel_time = candidates[i].profile.travel_time;
+        r.peak_acceleration_after = peaks;
+        r.travel_time_after = travelTime(candidate);
+        r.path_length_after = candidate.cost;
+        r.message = fmt::format("smoothed: travel time {:.2f} s -> {:.2f} s (time-optimal {:.2f} s), {} -> {} segments",
+                                r.travel_time_before, r.travel_time_after, r.time_optimal_travel_time,
+                                input.segments.size(), candidate.segments.size());
+        candidate.statistics["smoothing"] = reportToJson(r);
+        result.solution = std::move(candidate);
+        return result;
       }
-      const std::vector<double> peaks = peakAccelerations(system, layout, candidate);
-      if (!withinLimits(peaks, r.acceleration_limit) || !atRest(velocityHistory(system, layout, candidate))) {
-        last_failure = "the retimed path breaks an acceleration limit or does not end at rest";
-        continue;
-      }
-      r.smoothed = true;
-      r.refined = options.refine && candidates.size() == 2 && i == 0;
-      r.acceleration_margin = margin;
-      r.refined_travel_time = profile.travel_time;
-      r.peak_acceleration_after = peaks;
-      r.travel_time_after = travelTime(candidate);
-      r.path_length_after = candidate.cost;
-      r.message = fmt::format("smoothed: travel time {:.2f} s -> {:.2f} s (time-optimal {:.2f} s), {} -> {} segments",
-                              r.travel_time_before, r.travel_time_after, r.time_optimal_travel_time,
-                              input.segments.size(), candidate.segments.size());
-      candidate.statistics["smoothing"] = reportToJson(r);
-      result.solution = std::move(candidate);
-      return result;
+      if (!collision) break;
+      // Slower there, the rounded steps stay closer to the input's path.
+      lowerLimitsNear(problem, candidates.back().times, *collision, kCollisionFactor);
     }
   }
   r.message = fmt::format("input unchanged: {}", last_failure);

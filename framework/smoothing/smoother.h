@@ -40,6 +40,8 @@ struct SmoothingReport {
   double path_length_after = 0.0;
   double acceleration_margin = 0.0;  // the fraction of the limits the accepted profile was solved for
   bool refined = false;              // the accepted profile is the jerk refinement
+  int repairs = 0;                   // rounds of lowering limits where whole steps overshoot
+  int collision_repairs = 0;         // and where the rounded path collided
   ShortcutReport shortcut;           // when options.shortcut
   // Wall times (not written to the solution): the time-optimal passes, the refinement, and the
   // whole call with validation, shortcuts excluded.

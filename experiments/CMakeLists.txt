@@ -29,5 +29,7 @@ add_test(NAME OfficialTiers.GeneratorMatchesTheGoldenWorldAndTheCommittedFiles
 add_test(NAME OfficialBenchmark.SideBySideTableFromRuns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/official/side_by_side_test.py)
 # The claims check and the report's data layer (scipy and pytest from Debian's packages).
+add_test(NAME Smoothing.PathLowerBound
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/smoothing/path_lower_bound_test.py)
 add_test(NAME Report.ClaimsVerdictsAndResultsData
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.py)

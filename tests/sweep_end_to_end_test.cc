@@ -170,6 +170,25 @@ TEST_F(SweepEndToEnd, SmoothRecordsTheSmoothingColumnsOfEverySolvedTrial) {
                   "path_length_after > 0 AND max_acceleration_after >= 0 AND smoothing_solve_time >= 0 AND smoothed IS NOT NULL"),
             2);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE smoothed = 1 AND max_acceleration_after > 0.25 + 1e-9"), 0);
+  // Every solution's travel time, and the exact time-optimal one beneath the smoothed result's.
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE travel_time = travel_time_before"), 2);
+  EXPECT_EQ(count(out / "results.db",
+                  "SELECT COUNT(*) FROM runs WHERE smoothed = 1 AND time_optimal_travel_time > 0 AND "
+                  "time_optimal_travel_time <= travel_time_after AND shortcut_length IS NULL"),
+            count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE smoothed = 1"));
+}
+
+TEST_F(SweepEndToEnd, SmoothWithShortcutsRecordsTheShortenedLength) {
+  const fs::path manifest = writeManifest("shortcut", fmt::format(
+      "name: shortcut\nscenarios: [{}easy.yaml]\nplanners:\n  - {{name: bboe}}\n"
+      "trials: 2\ntime_limit_s: 30\nseed: 5\nsmooth: {{shortcut: true, shortcut_time: 5}}\n", kScenarios));
+  const fs::path out = kWork / "shortcut";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE solved = 1"), 2);
+  // bboe's wandering paths on easy always shorten (20 of 20 saved ones did, by 22 % median).
+  EXPECT_EQ(count(out / "results.db",
+                  "SELECT COUNT(*) FROM runs WHERE shortcut_length > 0 AND shortcut_length < solution_length"),
+            2);
 }
 
 TEST_F(SweepEndToEnd, RerunningAFinishedSweepRunsNothing) {

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Smoothing benchmark on fixed inputs: `bboe smooth` on every saved solution of
 experiments/smoothing/inputs/ (20 bboe solutions per shipped scenario), without and with
-shortcuts; per scenario, the median times, travel times and path lengths, as a markdown table.
+shortcuts; per scenario, the median times, travel times and path lengths beside the disc lower
+bound (path_lower_bound.py), as a markdown table. Times are each call's own (printed by bboe
+smooth); "smoothing" is the whole time scaling with its validation, shortcuts excluded.
 
     experiments/smoothing/bench_smoothing.py BBOE_BINARY [--shortcut-time S] [--out FILE.md]
 """
@@ -13,6 +15,9 @@ import statistics
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import path_lower_bound  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 INPUTS = ROOT / "experiments" / "smoothing" / "inputs"
@@ -33,7 +38,7 @@ def smooth(binary, scenario, solution, extra):
     scaling, refinement, smoothing, shortcuts = (float(v) for v in match.groups())
     return {"smoothed": run.returncode == 0, "scaling": scaling, "refinement": refinement,
             "smoothing": smoothing, "shortcuts": shortcuts, "report": report,
-            "message": run.stdout.splitlines()[0] if run.stdout else ""}
+            "message": next((line for line in run.stdout.splitlines() if line.startswith(("smoothed", "input unchanged"))), "")}
 
 
 def median(values):
@@ -49,10 +54,10 @@ def main():
     scenarios = sorted({p.name.rsplit("_seed", 1)[0] for p in INPUTS.glob("*.json")},
                        key=lambda s: ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"].index(s)
                        if s in ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"] else 99)
-    lines = ["| scenario | paths | smoothed | smoothing ms (median) | scaling ms | refinement ms | "
-             "travel time s before | time-optimal s | after s | smoothed + shortcuts | shortcut ms | "
-             "length m before | after shortcuts | cut (median) | unchanged |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| scenario | paths | smoothed | smoothing ms | scaling + refinement ms | scaling ms | refinement ms | "
+             "refined | jerk cut | travel time s: input | time-optimal | result | with shortcuts: smoothed | "
+             "shortcut ms | length m: input | after shortcuts | cut | lower bound | unchanged |",
+             "|" + "---|" * 19]
     for name in scenarios:
         scenario = SCENARIOS / f"{name}.yaml"
         files = sorted(INPUTS.glob(f"{name}_seed*.json"), key=lambda p: int(p.stem.rsplit("seed", 1)[1]))
@@ -62,17 +67,23 @@ def main():
         before = [json.loads(f.read_text()) for f in files]
         ok = [r for r in plain if r["smoothed"]]
         ok_cut = [r for r in cut if r["smoothed"]]
+        refined = [r for r in ok if r["report"]["refined"]]
+        jerk_cuts = [1.0 - r["report"]["jerk_refined"] / r["report"]["jerk_time_optimal"] for r in refined
+                     if r["report"]["jerk_time_optimal"] > 0]
         cuts = [1.0 - r["report"]["path_length_after"] / r["report"]["path_length_before"] for r in ok_cut]
         unchanged = sorted({r["message"] for r in plain + cut if not r["smoothed"]})
+        bound = path_lower_bound.lower_bound(scenario)[0]
         lines.append(
             f"| {name} | {len(files)} | {len(ok)} | {median([r['smoothing'] * 1e3 for r in plain]):.2f} | "
-            f"{median([r['scaling'] * 1e3 for r in plain]):.3f} | {median([r['refinement'] * 1e3 for r in plain]):.2f} | "
+            f"{median([(r['scaling'] + r['refinement']) * 1e3 for r in plain]):.2f} | "
+            f"{median([r['scaling'] * 1e3 for r in plain]):.2f} | {median([r['refinement'] * 1e3 for r in plain]):.2f} | "
+            f"{len(refined)} | {100 * median(jerk_cuts):.0f} % | "
             f"{median([sum(s['duration'] for s in b['segments']) for b in before]):.1f} | "
             f"{median([r['report']['time_optimal_travel_time'] for r in ok]):.1f} | "
             f"{median([r['report']['travel_time_after'] for r in ok]):.1f} | {len(ok_cut)} | "
             f"{median([r['shortcuts'] * 1e3 for r in cut]):.1f} | {median([b['cost'] for b in before]):.2f} | "
             f"{median([r['report']['path_length_after'] for r in ok_cut]):.2f} | {100 * median(cuts):.1f} % | "
-            f"{'; '.join(unchanged) if unchanged else 'none'} |")
+            f"{bound:.2f} | {'; '.join(unchanged) if unchanged else 'none'} |")
     text = "\n".join(lines) + "\n"
     if args.out:
         pathlib.Path(args.out).write_text(text)

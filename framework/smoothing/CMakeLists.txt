@@ -17,4 +17,4 @@ target_link_libraries(bboe_smoothing PUBLIC bboe_solution bboe_scenario bboe_val
 bboe_add_gtest(smoother_test SOURCES smoother_test.cc LIBS bboe_smoothing)
 bboe_add_gtest(time_optimal_profile_test SOURCES time_optimal_profile_test.cc LIBS bboe_smoothing)
 bboe_add_gtest(shortcut_test SOURCES shortcut_test.cc LIBS bboe_smoothing)
-bboe_add_benchmark(smoothing_benchmark SOURCES smoothing_benchmark.cc LIBS bboe_smoothing)
+bboe_add_benchmark(smoothing_benchmark SOURCES smoothing_benchmark.cc LIBS bboe_smoothing bboe_scenario)

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -39,15 +40,21 @@ struct Box {
 // in the last block), so Ceres evaluates few, dense blocks.
 class IntervalCost final : public ceres::CostFunction {
  public:
-  IntervalCost(const Box* boxes, double dtau0, double dtau1, double jerk_scale, std::vector<AccelerationBound> first,
-               std::vector<AccelerationBound> second)
+  // At most this many acceleration bounds per interval (two ends, up to four channels).
+  static constexpr std::size_t kMaxBounds = 8;
+  using Bounds = std::array<AccelerationBound, kMaxBounds>;
+
+  IntervalCost(const Box* boxes, double dtau0, double dtau1, double jerk_scale, const Bounds& first,
+               std::size_t first_count, const Bounds& second, std::size_t second_count)
       : boxes_(boxes),
         w0_(jerk_scale / (2.0 * dtau0)),
         w1_(jerk_scale / (2.0 * dtau1)),
-        first_(std::move(first)),
-        second_(std::move(second)) {
+        first_(first),
+        second_(second),
+        first_count_(first_count),
+        second_count_(second_count) {
     mutable_parameter_block_sizes()->assign(3, 1);
-    set_num_residuals(static_cast<int>(1 + first_.size() + second_.size()));
+    set_num_residuals(static_cast<int>(1 + first_count_ + second_count_));
   }
 
   bool Evaluate(double const* const* z, double* residuals, double** jacobians) const override {
@@ -56,14 +63,15 @@ class IntervalCost final : public ceres::CostFunction {
       x[i] = boxes_[i].value(z[i][0]);
       dx[i] = boxes_[i].slope(z[i][0]);
     }
-    double gradient[8][3] = {};
+    double gradient[1 + 2 * kMaxBounds][3] = {};
     residuals[0] = w1_ * (x[2] - x[1]) - w0_ * (x[1] - x[0]);
     gradient[0][0] = w0_;
     gradient[0][1] = -w0_ - w1_;
     gradient[0][2] = w1_;
     int r = 1;
-    auto penalise = [&](const std::vector<AccelerationBound>& bounds, int a, int b) {
-      for (const AccelerationBound& bound : bounds) {
+    auto penalise = [&](const Bounds& bounds, std::size_t count, int a, int b) {
+      for (std::size_t i = 0; i < count; ++i) {
+        const AccelerationBound& bound = bounds[i];
         const double acc = bound.alpha * x[a] + bound.beta * x[b];
         const double excess = std::abs(acc) - bound.limit;
         const double weight = excess > 0.0 ? kPenaltyWeight / bound.limit : 0.0;
@@ -74,8 +82,8 @@ class IntervalCost final : public ceres::CostFunction {
         ++r;
       }
     };
-    penalise(first_, 0, 1);
-    penalise(second_, 1, 2);
+    penalise(first_, first_count_, 0, 1);
+    penalise(second_, second_count_, 1, 2);
     if (jacobians != nullptr) {
       for (int i = 0; i < 3; ++i) {
         if (jacobians[i] == nullptr) continue;
@@ -88,7 +96,8 @@ class IntervalCost final : public ceres::CostFunction {
  private:
   const Box* boxes_;  // the three nodes' boxes
   double w0_, w1_;
-  std::vector<AccelerationBound> first_, second_;
+  Bounds first_, second_;
+  std::size_t first_count_, second_count_;
 };
 
 }  // namespace
@@ -121,28 +130,33 @@ RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_opt
   for (std::size_t j = 0; j + 1 < nodes; ++j) {
     largest = std::max(largest, std::abs(pathAcceleration(optimum[j], optimum[j + 1], p.tau[j + 1] - p.tau[j])));
   }
-  auto activeBounds = [&](std::size_t j) {
-    std::vector<AccelerationBound> active;
+  // The near-active acceleration bounds of interval j.
+  auto activeBounds = [&](std::size_t j, IntervalCost::Bounds& out) {
+    std::size_t count = 0;
     forEachAccelerationBound(p, j, [&](const AccelerationBound& b) {
       const double a = b.alpha * optimum[j] + b.beta * optimum[j + 1];
-      if (b.limit > 0.0 && std::abs(a) >= kActiveFraction * b.limit) active.push_back(b);
+      if (b.limit > 0.0 && std::abs(a) >= kActiveFraction * b.limit && count < out.size()) out[count++] = b;
     });
-    return active;
+    return count;
   };
   std::vector<double> z(nodes, 0.0);
   ceres::Problem::Options problem_options;
   problem_options.disable_all_safety_checks = true;  // every block is built right here
   ceres::Problem problem(problem_options);
+  IntervalCost::Bounds first{}, second{};
   for (std::size_t j = 0; j + 2 < nodes; ++j) {
+    const std::size_t first_count = activeBounds(j, first);
+    const std::size_t second_count = j + 3 == nodes ? activeBounds(j + 1, second) : 0;
     problem.AddResidualBlock(new IntervalCost(&boxes[j], p.tau[j + 1] - p.tau[j], p.tau[j + 2] - p.tau[j + 1],
-                                              1.0 / largest, activeBounds(j),
-                                              j + 3 == nodes ? activeBounds(j + 1) : std::vector<AccelerationBound>{}),
+                                              1.0 / largest, first, first_count, second, second_count),
                              nullptr, &z[j], &z[j + 1], &z[j + 2]);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.num_threads = 1;
   solver.max_num_iterations = options.max_iterations;
+  // z is O(1): Ceres's default radius (1e4) spends the few iterations on rejected steps.
+  solver.initial_trust_region_radius = 1.0;
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);

@@ -10,50 +10,21 @@ namespace {
 // Relative slack when rounding the travel time up to whole steps.
 constexpr double kWholeStepSlack = 1e-9;
 
-// The input's constant-control steps overlapping the path stretch [a, b], with their overlap.
-template <typename Visit>
-void forEachOverlap(const InputPath& path, double a, double b, Visit visit) {
-  const long steps = static_cast<long>(path.controls.size());
-  for (long i = std::max(0L, static_cast<long>(std::floor(a / path.dt)) - 1); i < steps; ++i) {
-    const double lo = static_cast<double>(i) * path.dt;
-    if (lo >= b) break;
-    const double overlap = std::min(b, lo + path.dt) - std::max(a, lo);
-    if (overlap > 0.0) visit(path.controls[static_cast<std::size_t>(i)], overlap);
-  }
-}
-
-// A steering angle keeps the yaw rate v tan(phi) / l averaged over the stretch, so the heading
-// after a step that straddles two input segments matches the input's; with the direction of
-// travel changing inside the stretch, the dominant segment's angle is kept.
-double blendedSteering(const InputPath& path, double a, double b, int velocity, int steering) {
-  double turn = 0.0, travel = 0.0, dominant_overlap = -1.0, dominant = 0.0;
-  bool forward = false, backward = false;
-  forEachOverlap(path, a, b, [&](const Control& u, double overlap) {
-    turn += overlap * u[velocity] * std::tan(u[steering]);
-    travel += overlap * u[velocity];
-    forward |= u[velocity] > 0.0;
-    backward |= u[velocity] < 0.0;
-    if (overlap > dominant_overlap) {
-      dominant_overlap = overlap;
-      dominant = u[steering];
-    }
-  });
-  if (forward != backward) return std::atan(turn / travel);
-  return dominant;
-}
-
+// A first-order step's control: the run's control at the step's input time, its velocity
+// channels scaled by the stretch of input time the step covers over dt.
 std::vector<Control> firstOrderControls(const System& system, const InputPath& path, const VelocityLayout& layout,
                                         const StepTimes& times) {
   const ControlBounds& bounds = system.controlBounds();
+  const long last = static_cast<long>(path.controls.size()) - 1;
   std::vector<Control> controls;
+  controls.reserve(times.tau.size());
   for (std::size_t k = 0; k + 1 < times.tau.size(); ++k) {
     const double a = times.tau[k], b = times.tau[k + 1];
-    Control u = Control::Zero(system.controlDim());
-    forEachOverlap(path, a, b, [&](const Control& input, double overlap) {
-      for (const VelocityChannel& ch : layout.channels) u[ch.index] += overlap * input[ch.index] / path.dt;
-    });
-    for (int s : layout.steering_controls) u[s] = blendedSteering(path, a, b, layout.channels[0].index, s);
-    // Averages of in-bound values stay in bounds but for float rounding.
+    // The step lies inside one run; its middle names the input step, free of rounding at the ends.
+    const long step = std::clamp(static_cast<long>(std::floor(0.5 * (a + b) / path.dt)), 0L, last);
+    Control u = path.controls[static_cast<std::size_t>(step)];
+    for (const VelocityChannel& ch : layout.channels) u[ch.index] *= (b - a) / path.dt;
+    // Scaled in-bound values stay in bounds but for float rounding.
     controls.push_back(u.cwiseMax(bounds.lower).cwiseMin(bounds.upper));
   }
   return controls;
@@ -93,30 +64,48 @@ std::vector<Control> secondOrderControls(const System& system, const InputPath& 
 
 }  // namespace
 
-StepTimes sampleSteps(const std::vector<double>& node_tau, const std::vector<double>& node_speed, double dt) {
+StepTimes sampleSteps(const std::vector<double>& node_tau, const std::vector<double>& node_speed, double dt,
+                      const std::vector<std::size_t>& runs) {
   const std::size_t nodes = node_tau.size();
   std::vector<double> node_time(nodes, 0.0);
   for (std::size_t j = 0; j + 1 < nodes; ++j) {
     node_time[j + 1] = node_time[j] + 2.0 * (node_tau[j + 1] - node_tau[j]) / (node_speed[j] + node_speed[j + 1]);
   }
-  const double total = node_time.back();
-  const long steps = std::max(1L, static_cast<long>(std::ceil(total / dt * (1.0 - kWholeStepSlack))));
-  const double stretch = total / (static_cast<double>(steps) * dt);
-
   StepTimes times;
-  std::size_t j = 0;
-  for (long k = 0; k < steps; ++k) {
-    const double t = static_cast<double>(k) * total / static_cast<double>(steps);
-    while (j + 2 < nodes && node_time[j + 1] <= t) ++j;
-    const double local = t - node_time[j];
-    const double acceleration = (node_speed[j + 1] - node_speed[j]) / (node_time[j + 1] - node_time[j]);
-    const double tau = node_tau[j] + node_speed[j] * local + 0.5 * acceleration * local * local;
-    times.tau.push_back(std::clamp(tau, node_tau[j], node_tau[j + 1]));
-    times.speed.push_back((node_speed[j] + acceleration * local) * stretch);
+  for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+    const std::size_t first = runs[r], end = runs[r + 1];
+    const double start = node_time[first];
+    const double total = node_time[end] - start;
+    const long steps = std::max(1L, static_cast<long>(std::ceil(total / dt * (1.0 - kWholeStepSlack))));
+    const double stretch = total / (static_cast<double>(steps) * dt);
+    std::size_t j = first;
+    for (long k = 0; k < steps; ++k) {
+      const double t = start + static_cast<double>(k) * total / static_cast<double>(steps);
+      while (j + 1 < end && node_time[j + 1] <= t) ++j;
+      const double local = t - node_time[j];
+      const double acceleration = (node_speed[j + 1] - node_speed[j]) / (node_time[j + 1] - node_time[j]);
+      const double tau = node_tau[j] + node_speed[j] * local + 0.5 * acceleration * local * local;
+      times.tau.push_back(k == 0 ? node_tau[first] : std::clamp(tau, node_tau[j], node_tau[j + 1]));
+      times.speed.push_back((node_speed[j] + acceleration * local) * stretch);
+    }
+    if (r + 2 == runs.size()) {
+      times.tau.push_back(node_tau[end]);
+      times.speed.push_back(node_speed[end] * stretch);
+    }
   }
-  times.tau.push_back(node_tau.back());
-  times.speed.push_back(node_speed.back() * stretch);
   return times;
+}
+
+std::vector<std::size_t> controlRuns(const InputPath& path, const VelocityLayout& layout) {
+  const std::size_t steps = path.controls.size();
+  std::vector<std::size_t> runs = {0};
+  if (!layout.in_state) {
+    for (std::size_t j = 1; j < steps; ++j) {
+      if (path.controls[j] != path.controls[j - 1]) runs.push_back(j);
+    }
+  }
+  runs.push_back(steps);
+  return runs;
 }
 
 std::vector<Control> retimedControls(const System& system, const InputPath& path, const VelocityLayout& layout,

@@ -19,7 +19,7 @@ struct ShortcutOptions {
   // A hard stop. Within it the result depends on the seed only; when it stops the attempts
   // early, the report says so (and the result then depends on the machine's speed).
   double time_budget_s = 0.05;
-  int max_attempts = 300;           // with an exact steer (microseconds each)
+  int max_attempts = 1000;          // with an exact steer (20-30 us each on hard and very_hard)
   int max_optimized_attempts = 40;  // with an optimised one (milliseconds each)
 
   // Throws InputError(source, field) for a non-finite or non-positive budget.

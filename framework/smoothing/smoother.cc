@@ -84,6 +84,8 @@ nlohmann::json reportToJson(const SmoothingReport& r) {
                       {"peak_acceleration_after", r.peak_acceleration_after},
                       {"acceleration_margin", r.acceleration_margin},
                       {"repairs", r.repairs},
+                      {"jerk_time_optimal", r.jerk_time_optimal},
+                      {"jerk_refined", r.jerk_refined},
                       {"collision_repairs", r.collision_repairs}};
   if (r.shortcut.attempts > 0 || !r.shortcut.message.empty()) {
     j["shortcut"] = {{"applied", r.shortcut.applied},
@@ -135,45 +137,26 @@ SmoothingResult timeScale(const Scenario& scenario, const Solution& input, const
       if (problem.rate_in[j] != problem.rate_out[j]) problem.limit_scale[j] *= kJumpShare;
     }
     for (int collision_repair = 0; collision_repair <= kMaxCollisionRepairs; ++collision_repair) {
-      std::optional<RoundedProfile> optimal = rounding.withoutOvershoot(problem, solveTimed(nullptr), kMaxRepairs, r.repairs);
-      if (!optimal) {
-        last_failure = "the rounded steps still break an acceleration limit";
-        break;
-      }
-      // The refined profile first, capped and repaired the same way; then the time-optimal one.
-      std::vector<RoundedProfile> candidates;
-      if (options.refine) {
-        RefinedProfile refined = refineProfile(problem, optimal->profile, options.refinement);
-        r.refinement_time_s += refined.solve_time_s;
-        if (refined.improved) {
-          const std::vector<double> ceiling = refined.profile.squared_speed;
-          SpeedProblem lowered = problem;
-          std::optional<RoundedProfile> steps = rounding.withoutOvershoot(lowered, solveTimed(&ceiling), kMaxRepairs, r.repairs);
-          const double bound = optimal->profile.travel_time * (1.0 + options.refinement.max_time_increase) * (1.0 + 1e-9);
-          if (steps && steps->profile.travel_time <= bound) candidates.push_back(std::move(*steps));
-        }
-      }
-      const bool has_refined = !candidates.empty();
-      candidates.push_back(std::move(*optimal));
-      std::optional<std::size_t> collision;
-      for (std::size_t i = 0; i < candidates.size(); ++i) {
-        Solution candidate = withControls(input, candidates[i].controls, system);
+      std::optional<std::pair<std::size_t, StepTimes>> collision;  // the first candidate's, if any
+      // Validates a rounded profile; true when it is the result.
+      auto accept = [&](const RoundedProfile& rounded, bool refined) {
+        Solution candidate = withControls(input, rounded.controls, system);
         const ValidationReport check = validateSolution(scenario, candidate);
         if (!check.valid) {
           last_failure = fmt::format("the retimed path is not valid ({})", check.verdict);
-          if (check.failed_segment >= 0 && !collision) collision = failedInstant(candidate, check);
-          continue;
+          if (check.failed_segment >= 0 && !collision) collision.emplace(failedInstant(candidate, check), rounded.times);
+          return false;
         }
         const std::vector<double> peaks = peakAccelerations(system, layout, candidate);
         if (!withinLimits(peaks, r.acceleration_limit) || !atRest(velocityHistory(system, layout, candidate))) {
           last_failure = "the retimed path breaks an acceleration limit or does not end at rest";
-          continue;
+          return false;
         }
         r.smoothed = true;
-        r.refined = has_refined && i == 0;
+        r.refined = refined;
         r.acceleration_margin = margin;
         r.collision_repairs = collision_repair;
-        r.refined_travel_time = candidates[i].profile.travel_time;
+        r.refined_travel_time = rounded.profile.travel_time;
         r.peak_acceleration_after = peaks;
         r.travel_time_after = travelTime(candidate);
         r.path_length_after = candidate.cost;
@@ -182,11 +165,36 @@ SmoothingResult timeScale(const Scenario& scenario, const Solution& input, const
                                 input.segments.size(), candidate.segments.size());
         candidate.statistics["smoothing"] = reportToJson(r);
         result.solution = std::move(candidate);
-        return result;
+        return true;
+      };
+      // The refined profile first: refined from the time-optimal one at these limits, then
+      // capped and repaired; its bound is the time-optimal travel time at the limits the
+      // repair left.
+      if (options.refine) {
+        RefinedProfile refined = refineProfile(problem, solveTimed(nullptr)(problem), options.refinement);
+        r.refinement_time_s += refined.solve_time_s;
+        if (refined.improved) {
+          const std::vector<double> ceiling = refined.profile.squared_speed;
+          SpeedProblem lowered = problem;
+          std::optional<RoundedProfile> steps = rounding.withoutOvershoot(lowered, solveTimed(&ceiling), kMaxRepairs, r.repairs);
+          if (steps) {
+            const SpeedProfile optimal = solveTimed(nullptr)(lowered);
+            const double bound = optimal.travel_time * (1.0 + options.refinement.max_time_increase);
+            r.jerk_time_optimal = profileJerk(lowered, optimal.squared_speed);
+            r.jerk_refined = profileJerk(lowered, steps->profile.squared_speed);
+            if (steps->profile.travel_time <= bound * (1.0 + 1e-9) && accept(*steps, true)) return result;
+          }
+        }
       }
+      std::optional<RoundedProfile> optimal = rounding.withoutOvershoot(problem, solveTimed(nullptr), kMaxRepairs, r.repairs);
+      if (!optimal) {
+        last_failure = "the rounded steps still break an acceleration limit";
+        break;
+      }
+      if (accept(*optimal, false)) return result;
       if (!collision) break;
       // Slower there, the rounded steps stay closer to the input's path.
-      lowerLimitsNear(problem, candidates.back().times, *collision, kCollisionFactor);
+      lowerLimitsNear(problem, collision->second, collision->first, kCollisionFactor);
     }
   }
   r.message = fmt::format("input unchanged: {}", last_failure);

@@ -40,6 +40,10 @@ struct SmoothingReport {
   double path_length_after = 0.0;
   double acceleration_margin = 0.0;  // the fraction of the limits the accepted profile was solved for
   bool refined = false;              // the accepted profile is the jerk refinement
+  // Sum of squared path-acceleration changes (jerk_refinement.h) of the time-optimal profile
+  // and of the refined one at the limits the repair left (0 without refinement).
+  double jerk_time_optimal = 0.0;
+  double jerk_refined = 0.0;
   int repairs = 0;                   // rounds of lowering limits where whole steps overshoot
   int collision_repairs = 0;         // and where the rounded path collided
   ShortcutReport shortcut;           // when options.shortcut

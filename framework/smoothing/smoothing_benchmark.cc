@@ -4,9 +4,15 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "framework/solution/solution.h"
+#include "systems/system_registry.h"
+
+#include "framework/scenario/scenario.h"
 #include "framework/smoothing/jerk_refinement.h"
+#include "framework/smoothing/smoother.h"
 #include "framework/smoothing/speed_profile.h"
 #include "framework/smoothing/time_optimal_profile.h"
 
@@ -63,6 +69,24 @@ BENCHMARK(BM_TimeOptimalProfileAndJerkRefinement)
     ->Arg(20000)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
+
+// The whole smoother (scaling, refinement, rounding, validation; no shortcuts) on the 20 saved
+// bboe solutions of one shipped scenario, one per iteration in turn.
+void BM_SmoothSavedSolutions(benchmark::State& state, const std::string& name) {
+  const std::string root = BBOE_SOURCE_DIR;
+  const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", builtinSystems());
+  std::vector<Solution> inputs;
+  for (int seed = 1; seed <= 20; ++seed) {
+    inputs.push_back(loadSolution(root + "/experiments/smoothing/inputs/" + name + "_seed" + std::to_string(seed) + ".json"));
+  }
+  std::size_t next = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(smoothSolution(scenario, inputs[next]).report.smoothed);
+    next = (next + 1) % inputs.size();
+  }
+}
+BENCHMARK_CAPTURE(BM_SmoothSavedSolutions, hard, std::string("hard"))->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK_CAPTURE(BM_SmoothSavedSolutions, very_hard, std::string("very_hard"))->Unit(benchmark::kMillisecond)->Iterations(40);
 
 }  // namespace
 }  // namespace bboe

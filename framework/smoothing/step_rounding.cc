@@ -25,19 +25,23 @@ std::vector<double> speedsOf(const SpeedProfile& profile) {
 
 RoundedProfile StepRounding::round(const SpeedProblem& problem, SpeedProfile profile) const {
   RoundedProfile r;
-  r.times = sampleSteps(problem.tau, speedsOf(profile), path_.dt);
+  r.times = sampleSteps(problem.tau, speedsOf(profile), path_.dt, runs_);
   r.controls = retimedControls(system_, path_, layout_, r.times);
   r.profile = std::move(profile);
-  Solution probe;
-  probe.dt = path_.dt;
-  probe.start = path_.states.front();
-  for (const Control& u : r.controls) probe.segments.push_back({u, path_.dt, {}});
-  const std::vector<std::vector<double>> history = velocityHistory(system_, layout_, probe);
-  for (std::size_t k = 1; k < history.size(); ++k) {
+  // The velocity change of every channel across every step boundary: first-order controls are
+  // the velocities (at rest before and after); second-order ones the accelerations.
+  const std::size_t channels = layout_.channels.size();
+  auto velocity = [&](std::size_t step, std::size_t c) {
+    return step == 0 || step > r.controls.size() ? 0.0 : r.controls[step - 1][layout_.channels[c].index];
+  };
+  const std::size_t instants = layout_.in_state ? r.controls.size() : r.controls.size() + 1;
+  for (std::size_t k = 1; k <= instants; ++k) {
     double worst = 0.0;
-    for (std::size_t c = 0; c < layout_.channels.size(); ++c) {
+    for (std::size_t c = 0; c < channels; ++c) {
       const double limit = layout_.channels[c].max_acceleration * path_.dt;
-      worst = std::max(worst, std::abs(history[k][c] - history[k - 1][c]) / limit);
+      const double change = layout_.in_state ? r.controls[k - 1][static_cast<int>(c)] * path_.dt
+                                             : velocity(k, c) - velocity(k - 1, c);
+      worst = std::max(worst, std::abs(change) / limit);
     }
     if (worst > 1.0 + kLimitTolerance) r.overshoots.push_back({k, worst});
   }

@@ -1,7 +1,7 @@
 #pragma once
-// A speed profile rounded to whole dt steps, and the repair of what rounding breaks. A step's
-// velocity is the path's average over the stretch it covers, so a step that straddles a node
-// where the velocity jumps can change by that jump plus one step of acceleration. Where a step
+// A speed profile rounded to whole dt steps, and the repair of what rounding breaks. A step
+// that follows a node where the velocity jumps changes by that jump plus up to one step of
+// acceleration. Where a step
 // overshoots its limit (or, later, where the rounded path collides), the limits of the nodes
 // that step covers are lowered and the profile solved again; elsewhere they stay full.
 
@@ -33,7 +33,7 @@ struct RoundedProfile {
 class StepRounding {
  public:
   StepRounding(const System& system, const InputPath& path, const VelocityLayout& layout)
-      : system_(system), path_(path), layout_(layout) {}
+      : system_(system), path_(path), layout_(layout), runs_(controlRuns(path, layout)) {}
 
   RoundedProfile round(const SpeedProblem& problem, SpeedProfile profile) const;
 
@@ -48,6 +48,7 @@ class StepRounding {
   const System& system_;
   const InputPath& path_;
   const VelocityLayout& layout_;
+  std::vector<std::size_t> runs_;
 };
 
 // Multiplies limit_scale by `factor` at the nodes of the path stretch that the steps around

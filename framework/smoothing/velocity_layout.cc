@@ -28,7 +28,6 @@ VelocityLayout velocityLayout(const System& system) {
                        channel("w", 1, u.lower[1], u.upper[1], d.max_angular_acceleration)};
   } else if (system.name() == "car_with_trailer" || system.name() == "car1_v0") {
     layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration)};
-    layout.steering_controls = {1};
   } else if (system.name() == "unicycle" || system.name() == "unicycle2_v0") {
     layout.in_state = true;
     layout.channels = {channel("v", 3, x.lower[3], x.upper[3], d.max_acceleration),

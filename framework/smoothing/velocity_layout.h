@@ -22,9 +22,9 @@ struct VelocityLayout {
   // Second-order systems (the unicycle) carry their velocities in the state and are driven by
   // accelerations; first-order ones (diff_drive, the car) take velocities as controls.
   bool in_state = false;
+  // First-order control components that are not velocities (the car's steering angle) are
+  // kept as they are: a retimed step scales the velocities only.
   std::vector<VelocityChannel> channels;
-  // First-order control components that are not velocities (the car's steering angle phi).
-  std::vector<int> steering_controls;
 };
 
 // Throws InputError(system name, "system", ...) for a system the smoother does not know.

@@ -119,6 +119,22 @@ TEST(SolutionJson, WritesTheDocumentedFormat) {
   EXPECT_EQ(j.at("start"), nlohmann::json::array({1.0, 1.0, 0.0}));
 }
 
+TEST(SolutionJson, RecordsTheTravelTimeItsSegmentsTake) {
+  const Solution s = sampleSolution();
+  const nlohmann::json j = solutionToJson(s);
+  double total = 0.0;
+  for (const Segment& segment : s.segments) total += segment.duration;
+  EXPECT_DOUBLE_EQ(j.at("travel_time_s").get<double>(), total);
+  EXPECT_DOUBLE_EQ(travelTime(s), total);
+  const Solution parsed = solutionFromJson(j, "mem");
+  ASSERT_TRUE(parsed.recorded_travel_time_s.has_value());
+  EXPECT_DOUBLE_EQ(*parsed.recorded_travel_time_s, total);
+  // Optional: files of other writers without it still load.
+  nlohmann::json without = j;
+  without.erase("travel_time_s");
+  EXPECT_FALSE(solutionFromJson(without, "mem").recorded_travel_time_s.has_value());
+}
+
 TEST(SolutionJson, AcceptsAnUnsolvedSolutionWithoutSegments) {
   Solution s = sampleSolution();
   s.solved = false;
@@ -172,6 +188,8 @@ INSTANTIATE_TEST_SUITE_P(
         // nlohmann writes NaN as null, so a NaN saved to text comes back as null.
         MalformedCase{"CostNullAsWrittenForNaN", [](nlohmann::json& j) { j["cost"] = nullptr; }, "cost"},
         MalformedCase{"CostNaN", [](nlohmann::json& j) { j["cost"] = kNaN; }, "cost"},
+        MalformedCase{"NegativeTravelTime", [](nlohmann::json& j) { j["travel_time_s"] = -1.0; }, "travel_time_s"},
+        MalformedCase{"TravelTimeString", [](nlohmann::json& j) { j["travel_time_s"] = "8 s"; }, "travel_time_s"},
         MalformedCase{"ZeroDt", [](nlohmann::json& j) { j["dt"] = 0.0; }, "dt"},
         MalformedCase{"InfiniteDt", [](nlohmann::json& j) { j["dt"] = kInf; }, "dt"},
         MalformedCase{"EmptyStart", [](nlohmann::json& j) { j["start"] = nlohmann::json::array(); }, "start"},

@@ -120,6 +120,14 @@ TEST_F(ValidatorTest, CatchesATamperedEnd) {
   expectInvalid(validate(s), 0, "recorded end");
 }
 
+TEST_F(ValidatorTest, ChecksARecordedTravelTimeAgainstTheSteps) {
+  Solution s = validSolution();
+  s.recorded_travel_time_s = 13.0;  // 130 steps of 0.1 s
+  EXPECT_TRUE(validate(s).valid) << validate(s).verdict;
+  s.recorded_travel_time_s = 12.0;
+  expectInvalid(validate(s), -1, "recorded travel time 12");
+}
+
 TEST_F(ValidatorTest, CatchesASegmentThroughTheObstacle) {
   // East to x = 3.6, a tight left turn below the box, then north straight into it.
   const Solution s = SolutionBuilder(scenario_)

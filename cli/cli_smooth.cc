@@ -51,6 +51,8 @@ void addSmoothCommand(CLI::App& app, CliContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--seed", args->options.shortcuts.seed, "Seed of the shortcut attempts")->capture_default_str();
   cmd->add_flag("--no-refine", args->no_refine, "Keep the time-optimal profile (no Ceres jerk refinement)");
+  cmd->add_option("--refine-iterations", args->options.refinement.max_iterations, "Ceres iterations of the refinement")
+      ->capture_default_str();
   cmd->add_option("--max-time-increase", args->options.refinement.max_time_increase,
                   "Travel time the refinement may add, as a fraction of the time-optimal")
       ->capture_default_str();

@@ -3,7 +3,6 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -13,17 +12,17 @@ namespace bboe {
 
 namespace {
 
-// How much more an acceleration overshoot (relative to its limit) costs than the jerk.
-constexpr double kPenaltyWeight = 1e3;
-// Acceleration bounds below this fraction of their limit at the time-optimal profile get no
-// penalty term: inside the box they stay slack, and the capping passes catch any that does not.
-constexpr double kActiveFraction = 0.5;
+// Knots every kKnotSpacing nodes (and the last): between knots x is linear in tau, so the path
+// acceleration is constant there and the jerk sits at the knots. Measured on hard seeds 1-3:
+// spacing 1 cut the jerk by 3-8 % in 11 ms, 2 by 13-33 % in 4-7 ms, 4 by 16-36 % in 2-5 ms, and
+// at 8 the capped profile overran the travel-time bound.
+constexpr std::size_t kKnotSpacing = 4;
 // The refinement keeps time-optimal's travel time bound up to float rounding.
 constexpr double kTimeSlack = 1e-9;
 
 double pathAcceleration(double x0, double x1, double dtau) { return (x1 - x0) / (2.0 * dtau); }
 
-// Each squared speed lives in its box [low, high] through x = low + (high - low)(1 + tanh z)/2,
+// Each knot's squared speed lives in its box [low, high] through x = low + (high - low)(1 + tanh z)/2,
 // so Ceres solves an unconstrained problem (bound-constrained steps need many more
 // evaluations), started at z = 0, the middle of the box.
 struct Box {
@@ -35,69 +34,28 @@ struct Box {
   }
 };
 
-// One block per interval j (nodes j, j+1, j+2): the change of path acceleration into interval
-// j+1, and the penalties of interval j's near-active acceleration bounds (and of interval j+1's
-// in the last block), so Ceres evaluates few, dense blocks.
-class IntervalCost final : public ceres::CostFunction {
+// The change of path acceleration at knot k+1, between knot intervals (k, k+1) and (k+1, k+2).
+class AccelerationChange final : public ceres::SizedCostFunction<1, 1, 1, 1> {
  public:
-  // At most this many acceleration bounds per interval (two ends, up to four channels).
-  static constexpr std::size_t kMaxBounds = 8;
-  using Bounds = std::array<AccelerationBound, kMaxBounds>;
+  AccelerationChange(const Box* boxes, double dtau0, double dtau1, double scale)
+      : boxes_(boxes), w0_(scale / (2.0 * dtau0)), w1_(scale / (2.0 * dtau1)) {}
 
-  IntervalCost(const Box* boxes, double dtau0, double dtau1, double jerk_scale, const Bounds& first,
-               std::size_t first_count, const Bounds& second, std::size_t second_count)
-      : boxes_(boxes),
-        w0_(jerk_scale / (2.0 * dtau0)),
-        w1_(jerk_scale / (2.0 * dtau1)),
-        first_(first),
-        second_(second),
-        first_count_(first_count),
-        second_count_(second_count) {
-    mutable_parameter_block_sizes()->assign(3, 1);
-    set_num_residuals(static_cast<int>(1 + first_count_ + second_count_));
-  }
-
-  bool Evaluate(double const* const* z, double* residuals, double** jacobians) const override {
-    double x[3], dx[3];
-    for (int i = 0; i < 3; ++i) {
-      x[i] = boxes_[i].value(z[i][0]);
-      dx[i] = boxes_[i].slope(z[i][0]);
-    }
-    double gradient[1 + 2 * kMaxBounds][3] = {};
-    residuals[0] = w1_ * (x[2] - x[1]) - w0_ * (x[1] - x[0]);
-    gradient[0][0] = w0_;
-    gradient[0][1] = -w0_ - w1_;
-    gradient[0][2] = w1_;
-    int r = 1;
-    auto penalise = [&](const Bounds& bounds, std::size_t count, int a, int b) {
-      for (std::size_t i = 0; i < count; ++i) {
-        const AccelerationBound& bound = bounds[i];
-        const double acc = bound.alpha * x[a] + bound.beta * x[b];
-        const double excess = std::abs(acc) - bound.limit;
-        const double weight = excess > 0.0 ? kPenaltyWeight / bound.limit : 0.0;
-        const double sign = acc < 0.0 ? -1.0 : 1.0;
-        residuals[r] = weight * std::max(excess, 0.0);
-        gradient[r][a] = weight * sign * bound.alpha;
-        gradient[r][b] = weight * sign * bound.beta;
-        ++r;
-      }
-    };
-    penalise(first_, first_count_, 0, 1);
-    penalise(second_, second_count_, 1, 2);
+  bool Evaluate(double const* const* z, double* residual, double** jacobians) const override {
+    double x[3];
+    for (int i = 0; i < 3; ++i) x[i] = boxes_[i].value(z[i][0]);
+    residual[0] = w1_ * (x[2] - x[1]) - w0_ * (x[1] - x[0]);
     if (jacobians != nullptr) {
+      const double d[3] = {w0_, -w0_ - w1_, w1_};
       for (int i = 0; i < 3; ++i) {
-        if (jacobians[i] == nullptr) continue;
-        for (int k = 0; k < r; ++k) jacobians[i][k] = gradient[k][i] * dx[i];
+        if (jacobians[i] != nullptr) jacobians[i][0] = d[i] * boxes_[i].slope(z[i][0]);
       }
     }
     return true;
   }
 
  private:
-  const Box* boxes_;  // the three nodes' boxes
+  const Box* boxes_;  // the three knots' boxes
   double w0_, w1_;
-  Bounds first_, second_;
-  std::size_t first_count_, second_count_;
 };
 
 }  // namespace
@@ -119,37 +77,28 @@ RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_opt
   const std::vector<double>& optimum = time_optimal.squared_speed;
   RefinedProfile result{time_optimal, false, profileJerk(p, optimum), 0.0, 0.0};
   result.jerk_after = result.jerk_before;
-  if (nodes < 3 || options.max_iterations == 0) return result;
+  std::vector<std::size_t> knots;
+  for (std::size_t j = 0; j < nodes; j += kKnotSpacing) knots.push_back(j);
+  if (knots.empty() || knots.back() != nodes - 1) knots.push_back(nodes - 1);
+  const std::size_t count = knots.size();
+  if (count < 3 || options.max_iterations == 0) return result;
 
   const double slowdown = 1.0 / ((1.0 + options.max_time_increase) * (1.0 + options.max_time_increase));
-  std::vector<Box> boxes(nodes);
-  for (std::size_t j = 0; j < nodes; ++j) boxes[j] = {optimum[j] * slowdown, optimum[j]};
-  // Jerk residuals in units of the largest path acceleration, so the penalties weigh the same
-  // on every path.
+  std::vector<Box> boxes(count);
+  for (std::size_t k = 0; k < count; ++k) boxes[k] = {optimum[knots[k]] * slowdown, optimum[knots[k]]};
+  // Residuals in units of the largest path acceleration, the same on every path.
   double largest = 1e-12;
   for (std::size_t j = 0; j + 1 < nodes; ++j) {
     largest = std::max(largest, std::abs(pathAcceleration(optimum[j], optimum[j + 1], p.tau[j + 1] - p.tau[j])));
   }
-  // The near-active acceleration bounds of interval j.
-  auto activeBounds = [&](std::size_t j, IntervalCost::Bounds& out) {
-    std::size_t count = 0;
-    forEachAccelerationBound(p, j, [&](const AccelerationBound& b) {
-      const double a = b.alpha * optimum[j] + b.beta * optimum[j + 1];
-      if (b.limit > 0.0 && std::abs(a) >= kActiveFraction * b.limit && count < out.size()) out[count++] = b;
-    });
-    return count;
-  };
-  std::vector<double> z(nodes, 0.0);
+  std::vector<double> z(count, 0.0);
   ceres::Problem::Options problem_options;
   problem_options.disable_all_safety_checks = true;  // every block is built right here
   ceres::Problem problem(problem_options);
-  IntervalCost::Bounds first{}, second{};
-  for (std::size_t j = 0; j + 2 < nodes; ++j) {
-    const std::size_t first_count = activeBounds(j, first);
-    const std::size_t second_count = j + 3 == nodes ? activeBounds(j + 1, second) : 0;
-    problem.AddResidualBlock(new IntervalCost(&boxes[j], p.tau[j + 1] - p.tau[j], p.tau[j + 2] - p.tau[j + 1],
-                                              1.0 / largest, first, first_count, second, second_count),
-                             nullptr, &z[j], &z[j + 1], &z[j + 2]);
+  for (std::size_t k = 0; k + 2 < count; ++k) {
+    problem.AddResidualBlock(new AccelerationChange(&boxes[k], p.tau[knots[k + 1]] - p.tau[knots[k]],
+                                                    p.tau[knots[k + 2]] - p.tau[knots[k + 1]], 1.0 / largest),
+                             nullptr, &z[k], &z[k + 1], &z[k + 2]);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -161,10 +110,15 @@ RefinedProfile refineProfile(const SpeedProblem& p, const SpeedProfile& time_opt
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
 
-  // The penalties leave small overshoots; capping under the refined profile removes them.
+  // Linear between knots, the refined profile may exceed a node's limits; capping under it
+  // (the time-optimal passes) makes it feasible again.
   if (summary.IsSolutionUsable()) {
     std::vector<double> x(nodes);
-    for (std::size_t j = 0; j < nodes; ++j) x[j] = boxes[j].value(z[j]);
+    for (std::size_t k = 0; k + 1 < count; ++k) {
+      const double x0 = boxes[k].value(z[k]), x1 = boxes[k + 1].value(z[k + 1]);
+      const double t0 = p.tau[knots[k]], t1 = p.tau[knots[k + 1]];
+      for (std::size_t j = knots[k]; j <= knots[k + 1]; ++j) x[j] = x0 + (x1 - x0) * (p.tau[j] - t0) / (t1 - t0);
+    }
     SpeedProfile capped = timeOptimalProfile(p, x);
     const double jerk = profileJerk(p, capped.squared_speed);
     const double bound = time_optimal.travel_time * (1.0 + options.max_time_increase) * (1.0 + kTimeSlack);

@@ -1,10 +1,10 @@
 #pragma once
 // A smoother speed profile than the time-optimal one, which is bang-bang: its path acceleration
 // jumps between the limits. Ceres minimises the squared changes of the path acceleration
-// (a discrete jerk) with every squared speed kept between the time-optimal one and that one
-// slowed by (1 + max_time_increase)^2, which bounds every interval's travel time, hence the
-// whole, by (1 + max_time_increase) times the optimum. Acceleration limits are hinge penalties
-// there; the time-optimal passes then cap the result back under every limit exactly.
+// (a discrete jerk) over knots every few nodes (x linear in tau between them), each knot's
+// squared speed kept between the time-optimal one and that one slowed by
+// (1 + max_time_increase)^2. The time-optimal passes then cap the result under every limit,
+// and it is kept only if its travel time stays within (1 + max_time_increase) of the optimum.
 
 #include <vector>
 
@@ -14,8 +14,7 @@ namespace bboe {
 
 struct JerkRefinementOptions {
   double max_time_increase = 0.05;  // fraction of the time-optimal travel time
-  int max_iterations = 5;           // Ceres iterations (5 and 10 gave the same travel times on hard,
-                                    // very_hard and medium); fixed, so results do not depend on speed
+  int max_iterations = 5;           // Ceres iterations; fixed, so results do not depend on speed
 };
 
 struct RefinedProfile {

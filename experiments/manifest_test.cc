@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "framework/core/input_error.h"
 
 namespace bboe {
@@ -53,6 +55,20 @@ TEST(Manifest, ParsesAGridOfParameters) {
   EXPECT_DOUBLE_EQ(m.time_limit_s, 1.5);
   EXPECT_EQ(m.seed, 7u);
   EXPECT_EQ(m.trialCount(), 10u);
+}
+
+// Every manifest shipped in experiments/ loads, the smoothing ones with their options.
+TEST(Manifest, EveryShippedManifestLoads) {
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(BBOE_SOURCE_DIR) + "/experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadManifest(entry.path().string())) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 10);
+  const Manifest shortcut = loadManifest(std::string(BBOE_SOURCE_DIR) + "/experiments/smoothing_shortcut.yaml");
+  ASSERT_TRUE(shortcut.smooth);
+  EXPECT_TRUE(shortcut.smooth->shortcut);
 }
 
 TEST(Manifest, SmoothIsOffUnlessAsked) {

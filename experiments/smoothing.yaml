@@ -1,5 +1,8 @@
-# Issue 7's measurement: 20 BBoE solutions of every shipped scenario, each time-scaled by
-# `bboe smooth` (smooth: true); the runs table gains the before/after and Ceres-time columns.
+# 20 BBoE solutions of every shipped scenario, each post-smoothed (`bboe smooth`, time scaling
+# only): the runs table gains travel_time, travel_time_before/after, time_optimal_travel_time,
+# path_length_before/after, the peak accelerations and smoothing_solve_time (the whole time
+# scaling with its validation). smoothing_shortcut.yaml adds shortcuts. The fixed-input
+# benchmark of the smoother itself is experiments/smoothing/bench_smoothing.py.
 name: smoothing
 scenarios: [scenarios/easy.yaml, scenarios/medium.yaml, scenarios/hard.yaml, scenarios/very_hard.yaml, scenarios/unicycle.yaml, scenarios/car_with_trailer.yaml]
 planners:

@@ -70,7 +70,10 @@ def main():
         refined = [r for r in ok if r["report"]["refined"]]
         jerk_cuts = [1.0 - r["report"]["jerk_refined"] / r["report"]["jerk_time_optimal"] for r in refined
                      if r["report"]["jerk_time_optimal"] > 0]
-        cuts = [1.0 - r["report"]["path_length_after"] / r["report"]["path_length_before"] for r in ok_cut]
+        # The shortcut's own lengths: time scaling re-integrates at other step lengths, which
+        # moves the per-step chord sum by millimetres.
+        cuts = [1.0 - r["report"]["shortcut"]["path_length_after"] / r["report"]["shortcut"]["path_length_before"]
+                for r in ok_cut]
         unchanged = sorted({r["message"] for r in plain + cut if not r["smoothed"]})
         bound = path_lower_bound.lower_bound(scenario)[0]
         lines.append(
@@ -82,7 +85,7 @@ def main():
             f"{median([r['report']['time_optimal_travel_time'] for r in ok]):.1f} | "
             f"{median([r['report']['travel_time_after'] for r in ok]):.1f} | {len(ok_cut)} | "
             f"{median([r['shortcuts'] * 1e3 for r in cut]):.1f} | {median([b['cost'] for b in before]):.2f} | "
-            f"{median([r['report']['path_length_after'] for r in ok_cut]):.2f} | {100 * median(cuts):.1f} % | "
+            f"{median([r['report']['shortcut']['path_length_after'] for r in ok_cut]):.2f} | {100 * median(cuts):.1f} % | "
             f"{bound:.2f} | {'; '.join(unchanged) if unchanged else 'none'} |")
     text = "\n".join(lines) + "\n"
     if args.out:

@@ -20,7 +20,9 @@ struct ShortcutOptions {
   // early, the report says so (and the result then depends on the machine's speed).
   double time_budget_s = 0.05;
   int max_attempts = 1000;          // with an exact steer (20-30 us each on hard and very_hard)
-  int max_optimized_attempts = 40;  // with an optimised one (milliseconds each)
+  // With an optimised steer (about 10 ms each on the shipped unicycle and car scenes, so that
+  // the default stays within the default budget).
+  int max_optimized_attempts = 4;
 
   // Throws InputError(source, field) for a non-finite or non-positive budget.
   void check(const std::string& source) const;

@@ -235,7 +235,13 @@ SmoothingResult smoothSolution(const Scenario& scenario, const Solution& input, 
     path = std::move(shortened.solution);
   }
   const auto started = Clock::now();
-  SmoothingResult result = timeScale(scenario, path, options, std::move(report));
+  SmoothingResult result = timeScale(scenario, path, options, report);
+  if (!result.report.smoothed && report.shortcut.applied) {
+    // The shortened path could not be scaled (see timeScale): the input without its shortcuts.
+    report.shortcut.applied = false;
+    report.shortcut.message += "; dropped: " + result.report.message;
+    result = timeScale(scenario, input, options, report);
+  }
   result.report.smoothing_time_s = secondsSince(started);
   if (!result.report.smoothed) result.solution = input;
   return result;

@@ -9,6 +9,7 @@ add_library(bboe_cli STATIC
   cli_bench.cc
   cli_smooth.cc
   cli_experiments.cc
+  cli_cluster.cc
   cli_dynobench.cc
   planner_arguments.cc
 )

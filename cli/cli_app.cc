@@ -52,6 +52,7 @@ int runCli(int argc, char** argv) {
   addBenchCommand(app, ctx);
   addSmoothCommand(app, ctx);
   addExperimentCommands(app, ctx);
+  addClusterCommands(app, ctx);
   addDynobenchCommands(app, ctx);
 
   std::unique_ptr<tbb::global_control> thread_limit;

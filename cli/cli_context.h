@@ -31,6 +31,7 @@ void addPlanCommand(CLI::App& app, CliContext& ctx);
 void addBenchCommand(CLI::App& app, CliContext& ctx);
 void addSmoothCommand(CLI::App& app, CliContext& ctx);
 void addExperimentCommands(CLI::App& app, CliContext& ctx);
+void addClusterCommands(CLI::App& app, CliContext& ctx);
 void addDynobenchCommands(CLI::App& app, CliContext& ctx);
 // `bboe export SOLUTION --dynobench OUT`, beside the OMPL-log export of a sweep.
 int exportDynobench(const std::string& solution_path, const std::string& out_path, CliContext& ctx);

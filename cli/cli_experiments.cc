@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "experiments/manifest.h"
 #include "experiments/ompl_log_export.h"
@@ -20,13 +21,16 @@ struct ExperimentArguments {
   std::string ompl_log;
   std::string dynobench_out;
   std::vector<std::string> report_dirs;
+  std::string shard;
 };
 
 int runSweepCommand(const ExperimentArguments& args, const CliContext& ctx) {
   const Manifest manifest = loadManifest(args.manifest);
-  const SweepSummary summary = runSweep(manifest, args.out, *ctx.systems, stdout);
-  fmt::print("{}: {} trials ({} run now), {} solved; results in {}/results.db\n", manifest.name, summary.total, summary.ran,
-             summary.solved, args.out);
+  std::optional<ShardSpec> shard;
+  if (!args.shard.empty()) shard = parseShardSpec(args.shard, "bboe sweep", "--shard");
+  const SweepSummary summary = runSweep(manifest, args.out, *ctx.systems, stdout, shard);
+  const std::string db = shard ? fmt::format("{}/shards/{}.db", args.out, shard->index) : args.out + "/results.db";
+  fmt::print("{}: {} trials ({} run now), {} solved; results in {}\n", manifest.name, summary.total, summary.ran, summary.solved, db);
   return 0;
 }
 
@@ -43,6 +47,7 @@ void addExperimentCommands(CLI::App& app, CliContext& ctx) {
   CLI::App* sweep = app.add_subcommand("sweep", "Run a manifest's trials in parallel into DIR/results.db (resumes an interrupted sweep)");
   sweep->add_option("manifest", args->manifest, "Experiment manifest YAML (experiments/*.yaml)")->required();
   sweep->add_option("--out", args->out, "Results folder")->required();
+  sweep->add_option("--shard", args->shard, "Run only shard I of N (0-based), into DIR/shards/I.db; see bboe merge");
   sweep->callback(guarded(ctx, [args, &ctx] { return runSweepCommand(*args, ctx); }));
 
   CLI::App* exporter = app.add_subcommand("export", "Write a sweep's results as OMPL benchmark logs, or a solution in dynobench's format");

@@ -10,6 +10,9 @@ add_library(bboe_experiments STATIC
   results_db.cc
   sweep_progress.cc
   sweep.cc
+  shard_plan.cc
+  shard_merge.cc
+  slurm_job.cc
   ompl_log_export.cc
   report_runner.cc
 )
@@ -19,7 +22,7 @@ target_link_libraries(bboe_experiments PUBLIC bboe_strategies bboe_planning bboe
 target_compile_definitions(bboe_experiments PRIVATE BBOE_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/report.py")
 
 bboe_add_gtest(bboe_experiments_test
-  SOURCES manifest_test.cc trial_plan_test.cc
+  SOURCES manifest_test.cc trial_plan_test.cc shard_plan_test.cc
   LIBS bboe_experiments)
 
 # The official BBoE benchmark's worlds: our generator against the transcribed golden world and

@@ -42,6 +42,7 @@ CREATE TABLE IF NOT EXISTS progress
   (runid INTEGER, time REAL, best_cost REAL, PRIMARY KEY (runid, time),
    FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);
 CREATE TABLE IF NOT EXISTS bboe_sweep (key TEXT PRIMARY KEY, value TEXT);
+CREATE TABLE IF NOT EXISTS bboe_shard_trials (key TEXT PRIMARY KEY);
 )sql";
 
 std::string hostName() {
@@ -69,8 +70,11 @@ std::optional<double> unlessNegative(double value) { return value < 0.0 ? std::n
 
 }  // namespace
 
-ResultsDatabase::ResultsDatabase(const std::string& dir)
-    : connection_((std::filesystem::create_directories(dir), (std::filesystem::path(dir) / "results.db").string()),
+ResultsDatabase::ResultsDatabase(const std::string& dir, const std::optional<ShardSpec>& shard)
+    : shard_(shard),
+      connection_((std::filesystem::create_directories(shard ? std::filesystem::path(dir) / "shards" : std::filesystem::path(dir)),
+                   shard ? (std::filesystem::path(dir) / "shards" / fmt::format("{}.db", shard->index)).string()
+                         : (std::filesystem::path(dir) / "results.db").string()),
                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX) {
   connection_.execute("PRAGMA journal_mode=WAL");
   // FULL: a committed trial survives even a power cut, not only a killed process.
@@ -95,11 +99,11 @@ void ResultsDatabase::createSchema() {
   transaction.commit();
 }
 
-void ResultsDatabase::bindManifest(const Manifest& manifest) {
+void ResultsDatabase::bindManifest(const Manifest& manifest, const std::vector<TrialSpec>& planned) {
   const std::string hash = fmt::format("{:016x}", manifest.hash());
   SqliteStatement query = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'manifest_hash'");
   if (!query.step()) {
-    insertSetup(manifest);
+    insertSetup(manifest, planned);
   } else if (query.text(0) != hash) {
     SqliteStatement name = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'manifest_name'");
     const std::string other = name.step() ? name.text(0) : "?";
@@ -107,15 +111,29 @@ void ResultsDatabase::bindManifest(const Manifest& manifest) {
                      fmt::format("holds the results of manifest '{}' (hash {}), not of {} ('{}', hash {}); use another --out folder",
                                  other, query.text(0), manifest.source, manifest.name, hash));
   }
+  if (shard_) {
+    SqliteStatement stored = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'shard'");
+    const std::string mine = fmt::format("{}/{}", shard_->index, shard_->count);
+    const std::string recorded = stored.step() ? stored.text(0) : "(none)";
+    if (recorded != mine) {
+      throw InputError(path(), "shard", fmt::format("holds shard {} of this manifest, not {}; use another --out folder",
+                                                    recorded, mine));
+    }
+  }
   const std::map<std::string, std::int64_t> experiments = idsByName("experiments");
   const std::map<std::string, std::int64_t> configs = idsByName("plannerConfigs");
   for (std::size_t s = 0; s < manifest.scenarios.size(); ++s) experiment_ids_[s] = experiments.at(manifest.scenarios[s].label);
   for (std::size_t c = 0; c < manifest.planners.size(); ++c) config_ids_[c] = configs.at(manifest.planners[c].label);
 }
 
-void ResultsDatabase::insertSetup(const Manifest& manifest) {
+void ResultsDatabase::insertSetup(const Manifest& manifest, const std::vector<TrialSpec>& planned) {
   SqliteTransaction transaction(connection_);
   SqliteStatement meta = connection_.prepare("INSERT INTO bboe_sweep (key, value) VALUES (?, ?)");
+  if (shard_) {
+    meta.bind(1, std::string("shard")).bind(2, fmt::format("{}/{}", shard_->index, shard_->count)).run();
+    SqliteStatement key = connection_.prepare("INSERT INTO bboe_shard_trials (key) VALUES (?)");
+    for (const TrialSpec& trial : planned) key.bind(1, trial.key).run();
+  }
   meta.bind(1, std::string("manifest_hash")).bind(2, fmt::format("{:016x}", manifest.hash())).run();
   meta.bind(1, std::string("manifest_name")).bind(2, manifest.name).run();
   meta.bind(1, std::string("manifest_source")).bind(2, manifest.source).run();

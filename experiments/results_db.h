@@ -9,10 +9,13 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "experiments/manifest.h"
+#include "experiments/shard_plan.h"
 #include "experiments/sqlite_handle.h"
 #include "experiments/trial_runner.h"
 
@@ -20,12 +23,14 @@ namespace bboe {
 
 class ResultsDatabase {
  public:
-  // Opens (creating when needed) DIR/results.db.
-  explicit ResultsDatabase(const std::string& dir);
+  // Opens (creating when needed) DIR/results.db, or a shard's DIR/shards/I.db.
+  explicit ResultsDatabase(const std::string& dir, const std::optional<ShardSpec>& shard = std::nullopt);
 
-  // A new database records the manifest, its experiments and planner configurations; an
-  // existing one must hold the same manifest (by hash), else InputError(db, "manifest").
-  void bindManifest(const Manifest& manifest);
+  // A new database records the manifest, its experiments and planner configurations, and for a
+  // shard its index, count and planned trial keys (table bboe_shard_trials); an existing one
+  // must hold the same manifest (by hash), else InputError(db, "manifest"), and the same shard,
+  // else InputError(db, "shard").
+  void bindManifest(const Manifest& manifest, const std::vector<TrialSpec>& planned = {});
 
   std::set<std::string> finishedKeys();
   std::size_t solvedCount();
@@ -37,9 +42,10 @@ class ResultsDatabase {
 
  private:
   void createSchema();
-  void insertSetup(const Manifest& manifest);
+  void insertSetup(const Manifest& manifest, const std::vector<TrialSpec>& planned);
   std::map<std::string, std::int64_t> idsByName(const std::string& table);
 
+  std::optional<ShardSpec> shard_;
   SqliteConnection connection_;
   std::map<std::size_t, std::int64_t> experiment_ids_;  // by scenario index
   std::map<std::size_t, std::int64_t> config_ids_;      // by configuration index

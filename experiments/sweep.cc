@@ -28,20 +28,22 @@ std::vector<Scenario> loadScenarios(const Manifest& manifest, const SystemRegist
 
 }  // namespace
 
-SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, const SystemRegistry& systems, std::FILE* progress_out) {
+SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, const SystemRegistry& systems, std::FILE* progress_out,
+                      const std::optional<ShardSpec>& shard) {
   const std::vector<Scenario> scenarios = loadScenarios(manifest, systems);
-  ResultsDatabase db(out_dir);
-  db.bindManifest(manifest);
+  const std::vector<TrialSpec> planned = shard ? shardTrials(manifest, *shard) : enumerateTrials(manifest);
+  ResultsDatabase db(out_dir, shard);
+  db.bindManifest(manifest, shard ? planned : std::vector<TrialSpec>{});
   const std::filesystem::path solutions_dir = std::filesystem::path(out_dir) / "solutions";
   std::filesystem::create_directories(solutions_dir);
 
   const std::set<std::string> finished = db.finishedKeys();
   std::vector<TrialSpec> pending;
-  for (TrialSpec& spec : enumerateTrials(manifest)) {
-    if (finished.count(spec.key) == 0) pending.push_back(std::move(spec));
+  for (const TrialSpec& spec : planned) {
+    if (finished.count(spec.key) == 0) pending.push_back(spec);
   }
 
-  SweepProgress progress(progress_out, manifest.trialCount(), finished.size(), db.solvedCount());
+  SweepProgress progress(progress_out, planned.size(), finished.size(), db.solvedCount());
   std::mutex record_mutex;  // one writer on the connection, one transaction at a time
   const auto start = std::chrono::steady_clock::now();
   // One trial per task: trials take seconds, so scheduling costs nothing and the threads stay busy.
@@ -62,7 +64,7 @@ SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, cons
   }, tbb::simple_partitioner());
   db.addTotalTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   progress.finish();
-  return {manifest.trialCount(), pending.size(), db.solvedCount()};
+  return {planned.size(), pending.size(), db.solvedCount()};
 }
 
 }  // namespace bboe

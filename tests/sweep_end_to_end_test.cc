@@ -5,10 +5,12 @@
 #include <signal.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <thread>
 
@@ -228,6 +230,98 @@ TEST_F(SweepEndToEnd, KilledSweepResumesWithExactlyTheManifestsTrials) {
   ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), total);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(DISTINCT run_key) FROM runs"), total);
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Four shards run one after another, merged: the same outcomes as the local sweep.
+TEST_F(SweepEndToEnd, ShardsMergeIntoTheLocalSweepsResults) {
+  const fs::path out = kWork / "sharded";
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_EQ(bboe({"--threads", "1", "sweep", manifest_, "--out", out.string(), "--shard", fmt::format("{}/4", i)}), 0);
+    // 16 trials of equal budget: four each.
+    EXPECT_EQ(count(out / "shards" / fmt::format("{}.db", i), "SELECT COUNT(*) FROM bboe_shard_trials"), 4);
+    EXPECT_EQ(count(out / "shards" / fmt::format("{}.db", i), "SELECT COUNT(*) FROM runs"), 4);
+  }
+  ASSERT_EQ(bboe({"merge", out.string()}), 0);
+  const std::string outcomes =
+      "SELECT r.run_key, r.seed, r.solved, r.status, r.cost, r.solution_segments, r.graph_states, r.iterations, "
+      "r.propagation_attempts, r.collision_checks, r.validated, r.verdict, r.solution_file, r.travel_time, e.name, p.name "
+      "FROM runs r JOIN experiments e ON e.id = r.experimentid JOIN plannerConfigs p ON p.id = r.plannerid ORDER BY r.run_key";
+  const std::vector<std::string> merged = query(out / "results.db", outcomes);
+  EXPECT_EQ(merged.size(), static_cast<std::size_t>(kTrials));
+  EXPECT_EQ(merged, query(db(), outcomes));
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(DISTINCT id) FROM runs"), kTrials);
+  EXPECT_EQ(query(out / "results.db", "SELECT value FROM bboe_sweep WHERE key = 'manifest_hash'"),
+            query(db(), "SELECT value FROM bboe_sweep WHERE key = 'manifest_hash'"));
+  // Idempotent: merging again adds nothing and changes nothing.
+  const fs::path log = kWork / "merge_again.log";
+  ASSERT_EQ(bboe({"merge", out.string()}, log.string()), 0);
+  EXPECT_NE(readFile(log).find(fmt::format("{} runs (0 new)", kTrials)), std::string::npos) << readFile(log);
+  EXPECT_EQ(query(out / "results.db", outcomes), merged);
+}
+
+TEST_F(SweepEndToEnd, MergeNamesMissingShardsAndRefusesAnotherManifestsShard) {
+  const fs::path out = kWork / "partial";
+  for (int i : {0, 2}) {
+    ASSERT_EQ(bboe({"sweep", manifest_, "--out", out.string(), "--shard", fmt::format("{}/4", i)}), 0);
+  }
+  const fs::path log = kWork / "partial_merge.log";
+  EXPECT_EQ(bboe({"merge", out.string()}, log.string()), 1);
+  EXPECT_NE(readFile(log).find("missing shards: 1,3"), std::string::npos) << readFile(log);
+  EXPECT_NE(readFile(log).find("--only 1,3"), std::string::npos) << readFile(log);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), kTrials / 2);
+
+  const fs::path other = writeManifest("other", tinyManifest("other", 1));
+  const fs::path foreign = kWork / "foreign";
+  ASSERT_EQ(bboe({"sweep", other.string(), "--out", foreign.string(), "--shard", "1/4"}), 0);
+  fs::copy_file(foreign / "shards" / "1.db", out / "shards" / "1.db");
+  const fs::path refused = kWork / "refused_merge.log";
+  EXPECT_EQ(bboe({"merge", out.string()}, refused.string()), 2);
+  const std::string message = readFile(refused);
+  EXPECT_NE(message.find("1.db"), std::string::npos) << message;
+  EXPECT_NE(message.find("manifest"), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), kTrials / 2);  // nothing merged from it
+}
+
+TEST_F(SweepEndToEnd, AShardRefusesAnotherShardsDatabase) {
+  const fs::path out = kWork / "shard_clash";
+  ASSERT_EQ(bboe({"sweep", manifest_, "--out", out.string(), "--shard", "1/4"}), 0);
+  fs::rename(out / "shards" / "1.db", out / "shards" / "2.db");
+  EXPECT_EQ(bboe({"sweep", manifest_, "--out", out.string(), "--shard", "2/4"}), 2);
+  EXPECT_EQ(bboe({"sweep", manifest_, "--out", out.string(), "--shard", "4/4"}), 2);
+}
+
+TEST_F(SweepEndToEnd, AKilledShardResumesWithoutLosingOrRepeatingATrial) {
+  const fs::path out = kWork / "killed_shard";
+  const fs::path manifest = writeManifest("long_shard", tinyManifest("long_shard", 4));
+  const fs::path shard = out / "shards" / "1.db";
+  {
+    ChildProcess sweep({BBOE_EXECUTABLE, "--threads", "1", "sweep", manifest.string(), "--out", out.string(), "--shard", "1/2"},
+                       (kWork / "killed_shard.log").string());
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (committedRuns(shard) < 3) {
+      ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "the shard committed nothing; see killed_shard.log";
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    sweep.kill(SIGKILL);
+    EXPECT_EQ(sweep.wait(), -SIGKILL);
+  }
+  const std::vector<std::string> committed = query(shard, "SELECT run_key, seed, cost, verdict FROM runs ORDER BY run_key");
+  const long planned = count(shard, "SELECT COUNT(*) FROM bboe_shard_trials");
+  ASSERT_EQ(planned, 2 * 4 * 4 / 2);
+  ASSERT_LT(static_cast<long>(committed.size()), planned) << "the shard finished before it could be killed";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string(), "--shard", "1/2"}), 0);
+  EXPECT_EQ(count(shard, "SELECT COUNT(*) FROM runs"), planned);
+  EXPECT_EQ(count(shard, "SELECT COUNT(DISTINCT run_key) FROM runs"), planned);
+  EXPECT_EQ(count(shard, "SELECT COUNT(*) FROM runs WHERE run_key NOT IN (SELECT key FROM bboe_shard_trials)"), 0);
+  // What was committed before the kill is still there, unchanged.
+  const std::vector<std::string> after = query(shard, "SELECT run_key, seed, cost, verdict FROM runs ORDER BY run_key");
+  for (const std::string& row : committed) EXPECT_NE(std::find(after.begin(), after.end(), row), after.end()) << row;
 }
 
 TEST_F(SweepEndToEnd, ExportWritesOneOmplLogPerScenario) {

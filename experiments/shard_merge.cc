@@ -75,14 +75,48 @@ MergeReport mergeShards(const std::string& dir) {
   }
   if (shards.empty()) throw InputError(dir, "shards", "no shard databases in shards/ (bboe sweep --shard I/N --out DIR)");
   std::sort(shards.begin(), shards.end(), [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
-  const ShardFile& first = shards.front();
-  for (const ShardFile& s : shards) {
-    if (s.hash != first.hash || s.count != first.count) {
-      throw InputError(s.path.string(), "manifest",
-                       fmt::format("is shard {}/{} of manifest '{}' (hash {}), not of '{}' (hash {}) as {} is", s.index, s.count,
-                                   s.name, s.hash, first.name, first.hash, first.path.filename().string()));
+  // The manifest the shards must share: DIR/results.db's when a merge has bound it, else the
+  // one most shards hold (ties to the lowest index), so the odd shard out is the one named.
+  const fs::path merged_path = fs::path(dir) / "results.db";
+  std::string bound;
+  if (fs::exists(merged_path)) {
+    SqliteConnection existing(merged_path.string(), SQLITE_OPEN_READONLY);
+    SqliteStatement has_meta = existing.prepare("SELECT COUNT(*) FROM sqlite_master WHERE name = 'bboe_sweep'");
+    has_meta.step();
+    if (has_meta.integer(0) > 0) bound = metaValue(existing, "manifest_hash");
+  }
+  const ShardFile* reference = &shards.front();
+  if (!bound.empty()) {
+    for (const ShardFile& s : shards) {
+      if (s.hash == bound) {
+        reference = &s;
+        break;
+      }
+    }
+  } else {
+    std::size_t best = 0;
+    for (const ShardFile& s : shards) {
+      const auto same = static_cast<std::size_t>(
+          std::count_if(shards.begin(), shards.end(), [&](const ShardFile& o) { return o.hash == s.hash && o.count == s.count; }));
+      if (same > best) {
+        best = same;
+        reference = &s;
+      }
     }
   }
+  for (const ShardFile& s : shards) {
+    if (!bound.empty() && s.hash != bound) {
+      throw InputError(s.path.string(), "manifest",
+                       fmt::format("is shard {}/{} of manifest '{}' (hash {}), not of the manifest results.db holds (hash {})",
+                                   s.index, s.count, s.name, s.hash, bound));
+    }
+    if (s.hash != reference->hash || s.count != reference->count) {
+      throw InputError(s.path.string(), "manifest",
+                       fmt::format("is shard {}/{} of manifest '{}' (hash {}), not of '{}' (hash {}) as {} is", s.index, s.count,
+                                   s.name, s.hash, reference->name, reference->hash, reference->path.filename().string()));
+    }
+  }
+  const ShardFile& first = *reference;
 
   MergeReport report;
   report.shard_count = first.count;
@@ -90,16 +124,9 @@ MergeReport mergeShards(const std::string& dir) {
     if (std::none_of(shards.begin(), shards.end(), [i](const ShardFile& s) { return s.index == i; })) report.missing.push_back(i);
   }
   // The merged database: our schema, bound to the shards' manifest.
-  const fs::path merged_path = fs::path(dir) / "results.db";
   { ResultsDatabase create(dir); }  // creates or upgrades the schema
   SqliteConnection merged(merged_path.string(), SQLITE_OPEN_READWRITE);
   merged.execute("PRAGMA foreign_keys=ON");
-  const std::string bound = metaValue(merged, "manifest_hash");
-  if (!bound.empty() && bound != first.hash) {
-    throw InputError(merged_path.string(), "manifest",
-                     fmt::format("holds manifest '{}' (hash {}), not the shards' '{}' (hash {})", metaValue(merged, "manifest_name"),
-                                 bound, first.name, first.hash));
-  }
   const std::vector<std::string> columns = runColumns(merged);
   std::string names, selected;
   for (const std::string& c : columns) {
@@ -122,7 +149,7 @@ MergeReport mergeShards(const std::string& dir) {
     SqliteStatement attach = merged.prepare("ATTACH DATABASE ? AS s");
     attach.bind(1, s.path.string()).run();
     SqliteTransaction transaction(merged);
-    if (bound.empty() && &s == &first) {
+    if (bound.empty() && &s == &shards.front()) {
       // The setup of the sweep, as the first shard recorded it (every shard records the same).
       merged.execute("INSERT INTO main.experiments (name, totaltime, timelimit, memorylimit, runcount, version, hostname, cpuinfo, "
                      "date, seed, setup) SELECT name, 0, timelimit, memorylimit, runcount, version, hostname, cpuinfo, date, seed, "

@@ -16,4 +16,12 @@ if(BBOE_BUILD_TESTS)
   if(BBOE_HAVE_OMPL)
     target_compile_definitions(sweep_end_to_end_test PRIVATE BBOE_HAVE_OMPL=1)
   endif()
+
+  # Sharded sweeps on a real one-node SLURM, brought up and torn down by the test; it needs root
+  # (it installs Debian's SLURM and munge packages when missing) and skips with one line without.
+  add_test(NAME Slurm.ShardedSweepsMergeToTheLocalResults
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.py $<TARGET_FILE:bboe> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Slurm.ShardedSweepsMergeToTheLocalResults PROPERTIES
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900
+                       ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()

@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -35,14 +36,31 @@ CLI::Validator finitePositive() {
       "FINITE > 0");
 }
 
+CLI::Validator wholeNumberAtLeast(std::uint64_t minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (text.empty() || ec != std::errc() || ptr != end || value < minimum) {
+          return fmt::format("must be a whole number >= {}, got {}", minimum, text);
+        }
+        return "";
+      },
+      fmt::format("WHOLE >= {}", minimum));
+}
+
 int runCli(int argc, char** argv) {
   CliContext ctx;
   ctx.systems = &builtinSystems();
 
   CLI::App app{"BBoE: kinodynamic motion planning with bundles of edges"};
   app.require_subcommand(1);
+  // Subcommands pass the options they do not know up to here, so --threads works before the
+  // subcommand and after it.
+  app.fallthrough();
   app.add_option("--threads", ctx.threads, "Worker threads for TBB-parallel work (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumberAtLeast(0));
 
   addListCommand(app, ctx);
   addScenarioCommands(app, ctx);

@@ -120,7 +120,7 @@ void addBenchCommand(CLI::App& app, CliContext& ctx) {
   cmd->add_option("--planner", args->planners, "Planner names (repeatable; default bboe)");
   cmd->add_option("--param", args->params, "Parameter key=value for every planner, or planner:key=value for one (repeatable)");
   cmd->add_option("--bundle", args->bundle, "Bundle file (default: the system's cached default bundle)");
-  cmd->add_option("--seeds", args->seeds, "Seeds 1..N per planner and scenario")->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", args->seeds, "Seeds 1..N per planner and scenario")->check(wholeNumberAtLeast(1));
   cmd->add_option("--time-limit", args->time_limit_s, "Budget per run, seconds")->check(finitePositive());
   cmd->callback(guarded(ctx, [args, &ctx] { return runBench(*args, ctx); }));
 }

@@ -159,8 +159,8 @@ void addBundleCommands(CLI::App& app, CliContext& ctx) {
   gen->add_option("--system", generate->system, "System name (see `bboe list`)")->required();
   gen->add_option("--model", generate->model, "Model YAML overriding the system's default parameters");
   CLI::Option* edges = gen->add_option("--edges", generate->edges, "Number of edges (default 10000, or one per grid combination)")
-                           ->check(CLI::PositiveNumber);
-  gen->add_option("--seed", generate->seed, "Random seed");
+                           ->check(wholeNumberAtLeast(1));
+  gen->add_option("--seed", generate->seed, "Random seed")->check(wholeNumberAtLeast(0));
   gen->add_option("--control-grid", generate->control_grid,
                   "A maneuver library instead of sampled controls: NAME=V1,V2,... per control, in order "
                   "(repeat the option); edge i applies combination i mod their count")

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <cstdint>
 // What every `bboe` subcommand shares. Each command file adds its subcommand(s) to the app and
 // reports through exit codes: 0 success, 1 ran but no (valid) solution, 2 bad input.
 
@@ -18,6 +20,9 @@ struct CliContext {
 
 // A finite number > 0: CLI::PositiveNumber lets NaN and infinity through.
 CLI::Validator finitePositive();
+// A whole number >= minimum. Checked on the text before CLI11 converts it, whose own messages
+// name ranges of doubles ("not in range 0.000000 to 1.797693e+308") or miscount a negative value.
+CLI::Validator wholeNumberAtLeast(std::uint64_t minimum);
 
 // Wraps a command body: InputError becomes "error: <file>: <field>: <message>" and exit 2.
 std::function<void()> guarded(CliContext& ctx, std::function<int()> body);

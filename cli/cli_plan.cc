@@ -91,7 +91,7 @@ void addPlanCommand(CLI::App& app, CliContext& ctx) {
   cmd->add_option("--planner", args->planner, "Planner name (see `bboe list`)");
   cmd->add_option("--param", args->params, "Planner parameter key=value (repeatable)");
   cmd->add_option("--bundle", args->bundle, "Bundle file (default: the system's cached default bundle)");
-  cmd->add_option("--seed", args->seed, "Random seed");
+  cmd->add_option("--seed", args->seed, "Random seed")->check(wholeNumberAtLeast(0));
   cmd->add_option("--time-limit", args->time_limit_s, "Time budget in seconds")->check(finitePositive());
   cmd->add_option("--max-iterations", args->max_iterations, "Iteration budget");
   cmd->add_option("--out", args->out, "Solution JSON to write");

@@ -63,7 +63,9 @@ void addRandomCommand(CLI::App& scenario, CliContext& ctx) {
   for (const Difficulty& d : difficulties()) names.push_back(d.name);
   CLI::App* cmd = scenario.add_subcommand("random", "Generate a random, solvable scenario");
   cmd->add_option("--difficulty", options->difficulty, "Obstacle coverage level")->required()->check(CLI::IsMember(names));
-  cmd->add_option("--seed", options->seed, "Random seed; the same seed gives the same scenario")->required();
+  cmd->add_option("--seed", options->seed, "Random seed; the same seed gives the same scenario")
+      ->required()
+      ->check(wholeNumberAtLeast(0));
   cmd->add_option("--system", options->system, "Robot system")->capture_default_str();
   cmd->add_option("-o,--output", options->output, "Scenario YAML file to write")->required();
   cmd->callback(guarded(ctx, [&ctx, options] {

@@ -49,7 +49,9 @@ void addSmoothCommand(CLI::App& app, CliContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--shortcut-attempts", args->options.shortcuts.max_attempts, "Shortcut attempts at most")
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.shortcuts.seed, "Seed of the shortcut attempts")->capture_default_str();
+  cmd->add_option("--seed", args->options.shortcuts.seed, "Seed of the shortcut attempts")
+      ->capture_default_str()
+      ->check(wholeNumberAtLeast(0));
   cmd->add_flag("--no-refine", args->no_refine, "Keep the time-optimal profile (no Ceres jerk refinement)");
   cmd->add_option("--refine-iterations", args->options.refinement.max_iterations, "Ceres iterations of the refinement")
       ->capture_default_str();

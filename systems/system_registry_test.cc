@@ -79,10 +79,11 @@ TEST(SystemRegistryTest, ModelFileKeysOverrideTheDefaults) {
 }
 
 TEST(SystemRegistryTest, DynobenchModelFilesLoadUnchanged) {
-  const std::string models = std::string(BBOE_SOURCE_DIR) + "/../shared/external/dynobench/models/";
+  // dynobench's own model files, copied unchanged with its LICENSE (tests/data/dynobench/).
+  const std::string models = std::string(BBOE_SOURCE_DIR) + "/tests/data/dynobench/models/";
   for (const char* alias : {"unicycle1_v0", "unicycle2_v0", "car1_v0"}) {
     const std::string path = models + alias + ".yaml";
-    if (!std::ifstream(path)) GTEST_SKIP() << "dynobench models not found at " << models;
+    ASSERT_TRUE(std::ifstream(path)) << path;
     EXPECT_EQ(builtinSystems().makeFromModelFile(alias, path)->parameterHash(),
               builtinSystems().makeDefault(alias)->parameterHash())
         << alias;

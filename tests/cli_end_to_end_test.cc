@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "tests/child_process.h"
@@ -141,6 +142,79 @@ TEST_F(Cli, ListNamesEveryPlannerWithItsParameters) {
     EXPECT_NE(output().find(name), std::string::npos) << name;
 }
 
+// The rough edges a new user hit (issue 15), each with the message that says what is wrong.
+TEST_F(Cli, ThreadsIsAcceptedAfterTheSubcommandAsWellAsBefore) {
+  const fs::path bundle = kWork / "threads.bboe";
+  EXPECT_EQ(bboe({"bundle", "generate", "--system", "diff_drive", "--edges", "200", "--seed", "1", "-o", bundle.string(),
+                  "--threads", "1"}),
+            0)
+      << output();
+  EXPECT_EQ(bboe({"--threads", "1", "bundle", "generate", "--system", "diff_drive", "--edges", "200", "--seed", "1", "-o",
+                  bundle.string()}),
+            0)
+      << output();
+}
+
+TEST_F(Cli, AnAbsurdCoordinateExitsTwoNamingTheField) {
+  std::ifstream in(kScenarios + "very_hard.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("[0.3, 4.6]");
+  ASSERT_NE(at, std::string::npos);
+  const fs::path huge = write("huge.yaml", text.replace(at, 10, "[-1e308, 4.6]"));
+  EXPECT_EQ(bboe({"scenario", "show", huge.string()}), 2);
+  EXPECT_NE(output().find("huge.yaml: environment.obstacles["), std::string::npos) << output();
+  EXPECT_NE(output().find("].vertices[0]: -1e+308 is beyond"), std::string::npos) << output();
+}
+
+TEST_F(Cli, BadCountsSeedsAndPathsSayWhatIsWrong) {
+  EXPECT_EQ(bboe({"bundle", "generate", "--system", "diff_drive", "--edges", "0", "-o", (kWork / "zero.bboe").string()}), 2);
+  EXPECT_NE(output().find("--edges: must be a whole number >= 1, got 0"), std::string::npos) << output();
+  EXPECT_EQ(output().find("1797693"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--seed", "-1"}), 2);
+  EXPECT_NE(output().find("--seed: must be a whole number >= 0, got -1"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios}), 2);
+  EXPECT_NE(output().find("is a folder, not a scenario file"), std::string::npos) << output();
+}
+
+TEST_F(Cli, GeneratingTheDefaultBundleIsSaidOnceWithItsPath) {
+  const fs::path cache = kWork / "fresh_cache";
+  const char* previous = std::getenv("BBOE_CACHE_DIR");
+  const std::string restore = previous ? previous : "";
+  ::setenv("BBOE_CACHE_DIR", cache.c_str(), 1);
+  ASSERT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--seed", "1"}), 0) << output();
+  EXPECT_NE(output().find("generating the default bundle of diff_drive (10000 edges) into " + cache.string()), std::string::npos)
+      << output();
+  ASSERT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--seed", "2"}), 0) << output();
+  EXPECT_EQ(output().find("generating the default bundle"), std::string::npos) << output();
+  if (previous) ::setenv("BBOE_CACHE_DIR", restore.c_str(), 1);
+  else ::unsetenv("BBOE_CACHE_DIR");
+}
+
+// Another tool's file with only bboe-solution/1's required fields validates.
+TEST_F(Cli, ASolutionWithOnlyTheRequiredFieldsValidates) {
+  const fs::path planned = kWork / "planned.json";
+  ASSERT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "rrt", "--seed", "1", "--out", planned.string()}), 0) << output();
+  std::ifstream in(planned);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The writer prints one key per line at two spaces: keep the required top-level ones.
+  std::string minimal = "{\n";
+  bool keep = false;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  \"", 0) == 0) {
+      const std::string key = line.substr(3, line.find('"', 3) - 3);
+      keep = key == "format" || key == "system" || key == "dt" || key == "start" || key == "segments";
+    }
+    if (keep) minimal += line + "\n";
+  }
+  while (!minimal.empty() && (minimal.back() == '\n' || minimal.back() == ',')) minimal.pop_back();
+  minimal += "\n}\n";
+  const fs::path other = write("other_tool.json", minimal);
+  EXPECT_EQ(bboe({"validate", kScenarios + "easy.yaml", other.string()}), 0) << output() << minimal.substr(0, 400);
+  EXPECT_NE(output().find("valid:"), std::string::npos) << output();
+  EXPECT_EQ(minimal.find("statistics"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bboe::test
 
@@ -184,6 +258,5 @@ TEST_F(Cli, RankTablesAreCachedOnDiskAndRebuiltWhenDamaged) {
   if (previous) ::setenv("BBOE_CACHE_DIR", restore.c_str(), 1);
   else ::unsetenv("BBOE_CACHE_DIR");
 }
-
 }  // namespace
 }  // namespace bboe::test

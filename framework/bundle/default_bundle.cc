@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <cstdio>
 #include <mutex>
 #include <utility>
 
@@ -59,6 +60,9 @@ const EdgeBundle& defaultBundle(const System& system) {
       // Fall through: a damaged cache entry is replaced by a fresh one.
     }
   }
+  // Said once per cache entry: the first run on a machine is slower, and leaves a file behind.
+  fmt::print(stderr, "bboe: generating the default bundle of {} ({} edges) into {}\n", system.name(),
+             defaultBundleOptions(system).edges, path.string());
   EdgeBundle generated = generateBundle(system, defaultBundleOptions(system));
   std::filesystem::create_directories(path.parent_path(), error);
   if (error) throw InputError(path.parent_path().string(), "", "cannot create the bundle cache: " + error.message());

@@ -25,19 +25,35 @@ namespace bboe {
 
 namespace {
 
+// Every coordinate and length a world is built from stays within this (1000 km): CGAL's exact
+// kernel and the grid broad phase overflow near the double range (a vertex at -1e308 crashed
+// the obstacle-area overlay).
+constexpr double kMaxCoordinate = 1e6;
+
+double withinWorldRange(const YamlField& field, double value) {
+  if (!(std::abs(value) <= kMaxCoordinate)) field.fail(fmt::format("{} is beyond +-{:g} m", value, kMaxCoordinate));
+  return value;
+}
+
+std::vector<double> coordinates(const YamlField& field, std::size_t count) {
+  std::vector<double> values = field.numbers(count);
+  for (double v : values) withinWorldRange(field, v);
+  return values;
+}
+
 // An optional non-negative margin (the official BBoE worlds' buffers); 0 when absent.
 double readBuffer(const YamlField& environment, const std::string& key) {
   const std::optional<YamlField> field = environment.optional(key);
   if (!field) return 0.0;
   const double value = field->number();
   if (!(value >= 0.0)) field->fail("must not be negative");
-  return value;
+  return withinWorldRange(*field, value);
 }
 
 // The boundary buffer keeps the robot that far inside the walls: the bounds shrink by it.
 Aabb readBounds(const YamlField& environment) {
-  const std::vector<double> min = environment["min"].numbers(2);
-  const std::vector<double> max = environment["max"].numbers(2);
+  const std::vector<double> min = coordinates(environment["min"], 2);
+  const std::vector<double> max = coordinates(environment["max"], 2);
   if (!(min[0] < max[0] && min[1] < max[1])) environment["max"].fail("must exceed min on both axes");
   const double buffer = readBuffer(environment, "boundary_buffer");
   if (!(min[0] + buffer < max[0] - buffer && min[1] + buffer < max[1] - buffer)) {
@@ -47,15 +63,15 @@ Aabb readBounds(const YamlField& environment) {
 }
 
 Polygon readCircle(const YamlField& obstacle) {
-  const std::vector<double> center = obstacle["center"].numbers(2);
-  const double radius = obstacle["radius"].number();
+  const std::vector<double> center = coordinates(obstacle["center"], 2);
+  const double radius = withinWorldRange(obstacle["radius"], obstacle["radius"].number());
   if (!(radius > 0.0)) obstacle["radius"].fail(fmt::format("{} must be positive", radius));
   return circumscribedPolygon<kObstacleCircleSides>(center[0], center[1], radius);
 }
 
 Polygon readBox(const YamlField& obstacle) {
-  const std::vector<double> center = obstacle["center"].numbers(2);
-  const std::vector<double> size = obstacle["size"].numbers(2);
+  const std::vector<double> center = coordinates(obstacle["center"], 2);
+  const std::vector<double> size = coordinates(obstacle["size"], 2);
   if (!(size[0] > 0.0 && size[1] > 0.0)) obstacle["size"].fail(fmt::format("{} must be positive", size));
   return boxPolygon(center[0], center[1], size[0], size[1]);
 }
@@ -64,7 +80,7 @@ Polygon readPolygon(const YamlField& obstacle) {
   const YamlField vertices = obstacle["vertices"];
   Polygon polygon;
   for (const YamlField& vertex : vertices.elements()) {
-    const std::vector<double> xy = vertex.numbers(2);
+    const std::vector<double> xy = coordinates(vertex, 2);
     polygon.vertices.push_back({xy[0], xy[1]});
   }
   if (!isSimplePolygon(polygon)) vertices.fail("not a simple polygon (at least 3 vertices, no self-intersection)");

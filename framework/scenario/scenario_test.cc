@@ -279,6 +279,16 @@ TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
        "environment.boundary_buffer"},
       {"start inside an obstacle's buffer", replaced("  obstacles:", "  obstacle_buffer: 5\n  obstacles:"), "robots[0].start"},
       {"start inside the boundary buffer", replaced("  obstacles:", "  boundary_buffer: 1\n  obstacles:"), "robots[0].start"},
+      // Finite but absurd: a vertex at -1e308 crashed CGAL's overlay in the obstacle area.
+      {"vertex at -1e308",
+       replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: polygon, vertices: [[-1e308, 4], [6, 4], [6, 6]]}"),
+       "environment.obstacles[0].vertices[0]"},
+      {"box centre at 1e300", replaced("center: [5, 5]", "center: [1e300, 5]"), "environment.obstacles[0].center"},
+      {"box size of 1e7 m", replaced("size: [1, 1]", "size: [1e7, 1]"), "environment.obstacles[0].size"},
+      {"bounds of 1e9 m", replaced("max: [10, 10]", "max: [1e9, 10]"), "environment.max"},
+      {"circle radius of 1e300",
+       replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: circle, center: [5, 5], radius: 1e300}"),
+       "environment.obstacles[0].radius"},
   };
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.description);

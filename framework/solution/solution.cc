@@ -142,17 +142,22 @@ Solution solutionFromJson(const nlohmann::json& j, const std::string& source) {
   const std::string format = r.string(r.member(j, "", "format"), "format");
   if (format != kFormat) r.fail("format", fmt::format("unknown format '{}', expected '{}'", format, kFormat));
 
+  // Required: format, system, dt, start, segments. The rest is optional (docs/solution-format.md).
   Solution s;
-  s.scenario = r.string(r.member(j, "", "scenario"), "scenario");
   s.system = r.string(r.member(j, "", "system"), "system");
-  const nlohmann::json& planner = r.object(r.member(j, "", "planner"), "planner");
-  s.planner_name = r.string(r.member(planner, "planner", "name"), "planner.name");
-  s.planner_params = r.object(r.member(planner, "planner", "params"), "planner.params");
-  s.seed = r.unsignedInteger(r.member(j, "", "seed"), "seed");
-  s.solved = r.boolean(r.member(j, "", "solved"), "solved");
-  s.time_s = r.nonNegativeNumber(r.member(j, "", "time_s"), "time_s");
+  if (j.contains("scenario")) s.scenario = r.string(j["scenario"], "scenario");
+  if (j.contains("planner")) {
+    const nlohmann::json& planner = r.object(j["planner"], "planner");
+    if (planner.contains("name")) s.planner_name = r.string(planner["name"], "planner.name");
+    if (planner.contains("params")) s.planner_params = r.object(planner["params"], "planner.params");
+  }
+  if (j.contains("seed")) s.seed = r.unsignedInteger(j["seed"], "seed");
+  // A file of another tool that does not say is a solution to validate.
+  s.solved = j.contains("solved") ? r.boolean(j["solved"], "solved") : true;
+  if (j.contains("time_s")) s.time_s = r.nonNegativeNumber(j["time_s"], "time_s");
   if (j.contains("setup_time_s")) s.setup_time_s = r.nonNegativeNumber(j["setup_time_s"], "setup_time_s");
-  s.cost = r.nonNegativeNumber(r.member(j, "", "cost"), "cost");
+  s.cost_recorded = j.contains("cost");
+  if (s.cost_recorded) s.cost = r.nonNegativeNumber(j["cost"], "cost");
   if (j.contains("travel_time_s")) s.recorded_travel_time_s = r.nonNegativeNumber(j["travel_time_s"], "travel_time_s");
   s.dt = r.finiteNumber(r.member(j, "", "dt"), "dt");
   if (s.dt <= 0.0) r.fail("dt", fmt::format("must be positive, got {}", s.dt));
@@ -163,7 +168,7 @@ Solution solutionFromJson(const nlohmann::json& j, const std::string& source) {
   for (std::size_t i = 0; i < segments.size(); ++i) {
     s.segments.push_back(segmentFromJson(r, segments[i], fmt::format("segments[{}]", i)));
   }
-  s.statistics = r.object(r.member(j, "", "statistics"), "statistics");
+  if (j.contains("statistics")) s.statistics = r.object(j["statistics"], "statistics");
   return s;
 }
 

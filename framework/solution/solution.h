@@ -27,6 +27,7 @@ struct Solution {
   double time_s = 0.0;        // planning, from the start of the clock
   double setup_time_s = 0.0;  // optional: bundle loading and indexing before the clock
   double cost = 0.0;  // (x, y) distance travelled, summed over integration steps
+  bool cost_recorded = true;  // false for a file without "cost": the validator then has none to check
   // The file's travel_time_s as read (a writer records travelTime(solution), in seconds, the
   // unit dynobench and iDb-A* report); validateSolution checks it against the segments.
   std::optional<double> recorded_travel_time_s;
@@ -40,8 +41,9 @@ struct Solution {
 double travelTime(const Solution& solution);
 
 nlohmann::json solutionToJson(const Solution& solution);
-// Numbers must be finite (time_s, cost and durations also non-negative, dt positive); unknown
-// keys are ignored. Throws InputError naming `source` and the field path, e.g.
+// Required: format, system, dt, start and segments (each with control, duration and end); the
+// rest is optional (docs/solution-format.md), "solved" true when absent. Numbers must be finite
+// (time_s, cost and durations also non-negative, dt positive); unknown keys are ignored. Throws InputError naming `source` and the field path, e.g.
 // "segments[3].end", on any malformed content.
 Solution solutionFromJson(const nlohmann::json& j, const std::string& source);
 Solution loadSolution(const std::string& path);

@@ -135,6 +135,22 @@ TEST(SolutionJson, RecordsTheTravelTimeItsSegmentsTake) {
   EXPECT_FALSE(solutionFromJson(without, "mem").recorded_travel_time_s.has_value());
 }
 
+// bboe-solution/1 requires format, system, dt, start and segments only; other tools' files
+// that stop there are solutions to validate.
+TEST(SolutionJson, OnlyFormatSystemDtStartAndSegmentsAreRequired) {
+  const nlohmann::json full = solutionToJson(sampleSolution());
+  nlohmann::json minimal;
+  for (const char* key : {"format", "system", "dt", "start", "segments"}) minimal[key] = full.at(key);
+  const Solution s = solutionFromJson(minimal, "other_tool.json");
+  EXPECT_EQ(s.system, "diff_drive");
+  EXPECT_TRUE(s.solved);
+  EXPECT_FALSE(s.cost_recorded);
+  EXPECT_FALSE(s.recorded_travel_time_s.has_value());
+  EXPECT_EQ(s.segments.size(), sampleSolution().segments.size());
+  EXPECT_TRUE(s.statistics.empty());
+  EXPECT_TRUE(solutionFromJson(full, "ours.json").cost_recorded);
+}
+
 TEST(SolutionJson, AcceptsAnUnsolvedSolutionWithoutSegments) {
   Solution s = sampleSolution();
   s.solved = false;
@@ -173,16 +189,17 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"MissingFormat", [](nlohmann::json& j) { j.erase("format"); }, "format"},
         MalformedCase{"UnknownFormat", [](nlohmann::json& j) { j["format"] = "bboe-solution/2"; }, "format"},
         MalformedCase{"FormatNotString", [](nlohmann::json& j) { j["format"] = 1; }, "format"},
-        MalformedCase{"MissingScenario", [](nlohmann::json& j) { j.erase("scenario"); }, "scenario"},
         MalformedCase{"SystemNotString", [](nlohmann::json& j) { j["system"] = nullptr; }, "system"},
+        MalformedCase{"MissingSystem", [](nlohmann::json& j) { j.erase("system"); }, "system"},
+        MalformedCase{"MissingDt", [](nlohmann::json& j) { j.erase("dt"); }, "dt"},
+        MalformedCase{"MissingStart", [](nlohmann::json& j) { j.erase("start"); }, "start"},
+        MalformedCase{"ScenarioNotString", [](nlohmann::json& j) { j["scenario"] = 3; }, "scenario"},
         MalformedCase{"PlannerNotObject", [](nlohmann::json& j) { j["planner"] = "bboe"; }, "planner"},
-        MalformedCase{"MissingPlannerName", [](nlohmann::json& j) { j["planner"].erase("name"); }, "planner.name"},
         MalformedCase{"PlannerParamsArray", [](nlohmann::json& j) { j["planner"]["params"] = {1, 2}; },
                       "planner.params"},
         MalformedCase{"NegativeSeed", [](nlohmann::json& j) { j["seed"] = -1; }, "seed"},
         MalformedCase{"FractionalSeed", [](nlohmann::json& j) { j["seed"] = 1.5; }, "seed"},
         MalformedCase{"SolvedNotBoolean", [](nlohmann::json& j) { j["solved"] = "yes"; }, "solved"},
-        MalformedCase{"MissingTime", [](nlohmann::json& j) { j.erase("time_s"); }, "time_s"},
         MalformedCase{"NegativeTime", [](nlohmann::json& j) { j["time_s"] = -0.5; }, "time_s"},
         MalformedCase{"CostString", [](nlohmann::json& j) { j["cost"] = "17.3"; }, "cost"},
         // nlohmann writes NaN as null, so a NaN saved to text comes back as null.
@@ -213,7 +230,6 @@ INSTANTIATE_TEST_SUITE_P(
                       "segments[1].duration"},
         MalformedCase{"EndWrongType", [](nlohmann::json& j) { j["segments"][1]["end"] = "here"; }, "segments[1].end"},
         MalformedCase{"EndNaN", [](nlohmann::json& j) { j["segments"][1]["end"][2] = kNaN; }, "segments[1].end[2]"},
-        MalformedCase{"MissingStatistics", [](nlohmann::json& j) { j.erase("statistics"); }, "statistics"},
         MalformedCase{"StatisticsNotObject", [](nlohmann::json& j) { j["statistics"] = 4; }, "statistics"}),
     [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });
 

@@ -165,6 +165,7 @@ class SolutionChecker {
   }
 
   std::optional<Failure> checkCost() const {
+    if (!solution_.cost_recorded) return std::nullopt;
     if (std::abs(solution_.cost - cost_) <= kCostRelativeTolerance * cost_ + 1e-12) return std::nullopt;
     return Failure{-1, -1, fmt::format("recorded cost {} differs from the recomputed {}", solution_.cost, cost_)};
   }

@@ -120,6 +120,15 @@ TEST_F(ValidatorTest, CatchesATamperedEnd) {
   expectInvalid(validate(s), 0, "recorded end");
 }
 
+TEST_F(ValidatorTest, AFileWithoutACostHasNoCostToCheck) {
+  Solution s = validSolution();
+  s.cost = 0.0;
+  s.cost_recorded = false;
+  EXPECT_TRUE(validate(s).valid) << validate(s).verdict;
+  s.cost_recorded = true;
+  expectInvalid(validate(s), -1, "recorded cost");
+}
+
 TEST_F(ValidatorTest, ChecksARecordedTravelTimeAgainstTheSteps) {
   Solution s = validSolution();
   s.recorded_travel_time_s = 13.0;  // 130 steps of 0.1 s

@@ -57,7 +57,11 @@ std::unique_ptr<Planner> makeConfigured(const std::string& name, const BenchArgu
 int runBench(const BenchArguments& args, const CliContext& ctx) {
   std::vector<Scenario> scenarios;
   for (const std::string& path : args.scenarios) scenarios.push_back(loadScenario(path, *ctx.systems));
-  for (const std::string& name : args.planners) makeConfigured(name, args);  // bad names or params: exit 2 before any run
+  // Bad names, or parameters unknown or doing nothing for a scenario's system: exit 2 before any run.
+  for (const std::string& name : args.planners) {
+    const std::unique_ptr<Planner> planner = makeConfigured(name, args);
+    for (const Scenario& scenario : scenarios) planner->checkParams(*scenario.system);
+  }
   // The bundle is read (and checked against every scenario's system) before anything is printed.
   std::optional<EdgeBundle> bundle;
   PlanningProblem with_bundle;

@@ -10,6 +10,7 @@
 #include "experiments/sweep_progress.h"
 #include "experiments/trial_plan.h"
 #include "experiments/trial_runner.h"
+#include "framework/planning/planner_registry.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/scenario.h"
 
@@ -26,11 +27,21 @@ std::vector<Scenario> loadScenarios(const Manifest& manifest, const SystemRegist
   return scenarios;
 }
 
+// Parameters that do nothing for a scenario's system stop the sweep before any trial runs.
+void checkPlannerParams(const Manifest& manifest, const std::vector<Scenario>& scenarios) {
+  for (const PlannerConfig& config : manifest.planners) {
+    std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
+    for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
+    for (const Scenario& scenario : scenarios) planner->checkParams(*scenario.system);
+  }
+}
+
 }  // namespace
 
 SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, const SystemRegistry& systems, std::FILE* progress_out,
                       const std::optional<ShardSpec>& shard) {
   const std::vector<Scenario> scenarios = loadScenarios(manifest, systems);
+  checkPlannerParams(manifest, scenarios);
   const std::vector<TrialSpec> planned = shard ? shardTrials(manifest, *shard) : enumerateTrials(manifest);
   ResultsDatabase db(out_dir, shard);
   db.bindManifest(manifest, shard ? planned : std::vector<TrialSpec>{});

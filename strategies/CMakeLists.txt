@@ -14,6 +14,7 @@ add_library(bboe_strategies STATIC
   search/rrt_star_search.cc
   search/sst_search.cc
   search/best_first_search.cc
+  extender.cc
   bundle_extender.cc
   monte_carlo_extender.cc
   checked_motion.cc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <set>
 
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
@@ -196,16 +197,31 @@ class BundleExtenderFactory final : public ExtenderFactory {
  public:
   explicit BundleExtenderFactory(BundleRoles roles) : roles_(std::move(roles)) {}
 
+  // Only what the roles read: k_bias where the exploit draw has two outcomes, N, M and K where a
+  // role's strategy reads them; skip_tried and theta always (checkParams refuses a theta set
+  // for a system without non-pose components).
   void declareParams(ParamSet& params) override {
-    params.declare("k_bias", &options_.k_bias, 0.0, 1.0, "probability of beta_biased over beta_random when exploiting");
-    params.declare("N", &options_.skip_n, 1, 1000000, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N");
-    params.declare("M", &options_.ranks_m, 0, 1000000,
-                   "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M");
+    std::set<std::string> reads;
+    for (const std::string* role : {&roles_.explore, &roles_.exploit, &roles_.exploit_alternative, &roles_.random, &roles_.reverse}) {
+      if (!role->empty()) for (const std::string& name : edgeSelection(*role).reads) reads.insert(name);
+    }
+    if (roles_.exploit != roles_.exploit_alternative) {
+      params.declare("k_bias", &options_.k_bias, 0.0, 1.0, "probability of beta_biased over beta_random when exploiting");
+    }
+    if (reads.count("N")) {
+      params.declare("N", &options_.skip_n, 1, 1000000, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N");
+    }
+    if (reads.count("M")) {
+      params.declare("M", &options_.ranks_m, 0, 1000000,
+                     "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M");
+    }
     params.declare("skip_tried", &options_.skip_tried,
                    "rank only edges not yet tried from the node (every try marked, successes too), as the authors' code does");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
-    params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
+    if (reads.count("K")) params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
   }
+
+  void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }
 
   // The default bundle is loaded (or generated) once per process, its indexes with it; rank
   // tables are found or built for the bundle and kept for make().

@@ -39,10 +39,16 @@ class Extender {
 };
 
 // Owns the extender's declared options; makes one extender per solve.
+// Throws InputError(source, "theta") when the user set theta for a system whose state is all pose
+// (diff_drive): there are no non-pose components for its near radius to bound.
+void refuseThetaWithoutNonPose(const System& system, const ParamSet& params);
+
 class ExtenderFactory {
  public:
   virtual ~ExtenderFactory() = default;
   virtual void declareParams(ParamSet& params) = 0;
+  // Planner::checkParams for the parameters it declared.
+  virtual void checkParams(const System& /*system*/, const ParamSet& /*params*/) const {}
   // Planner::setup: work that reads only the problem's bundle and system.
   virtual void prepare(const PlanningProblem&) const {}
   virtual std::unique_ptr<Extender> make(const PlanningProblem& problem) const = 0;

@@ -104,6 +104,7 @@ class MonteCarloExtenderFactory final : public ExtenderFactory {
       params.declare("theta", &options_.theta, 0.0, 1e6, "near radius over the non-pose state components for the edges drawn");
     }
   }
+  void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }
   std::unique_ptr<Extender> make(const PlanningProblem& problem) const override {
     const EdgeBundle* bundle = nullptr;
     if (source_ == ControlSource::kBundle) bundle = problem.bundle ? problem.bundle : &defaultBundle(*problem.scenario->system);

@@ -1,8 +1,11 @@
 // The named planners on the shipped `easy` scenario: success (never time) and validation.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "framework/bundle/bundle_generator.h"
 #include "framework/bundle/default_bundle.h"
+#include "framework/core/input_error.h"
 #include "framework/core/random.h"
 #include "framework/planning/planner_registry.h"
 #include "framework/scenario/scenario.h"
@@ -218,6 +221,54 @@ TEST(KBias, OneNeverPicksRandomZeroAlways) {
   EXPECT_EQ(biased_at_one, n);
   EXPECT_EQ(biased_at_zero, 0);
   EXPECT_NEAR(biased_at_085 / double(n), 0.85, 0.01);
+}
+
+}  // namespace
+}  // namespace bboe
+
+namespace bboe {
+namespace {
+
+std::set<std::string> declared(const std::string& planner) {
+  const std::unique_ptr<Planner> instance = builtinPlanners().make(planner);
+  std::set<std::string> names;
+  for (const ParamSpec& spec : instance->params().specs()) names.insert(spec.name);
+  return names;
+}
+
+// A planner declares only the parameters its strategies read (issue 15: K on bboe, k_bias, N
+// or K on boe were accepted and did nothing).
+TEST(PlannerParams, EachPlannerDeclaresOnlyWhatItReads) {
+  const std::set<std::string> bboe = declared("bboe");
+  EXPECT_TRUE(bboe.count("k_bias") && bboe.count("N") && bboe.count("M") && bboe.count("theta"));
+  EXPECT_FALSE(bboe.count("K"));
+  const std::set<std::string> boe = declared("boe");
+  EXPECT_FALSE(boe.count("k_bias") || boe.count("N") || boe.count("M") || boe.count("K"));
+  const std::set<std::string> no_strategy = declared("bboe_no_strategy");
+  EXPECT_TRUE(no_strategy.count("K"));
+  EXPECT_FALSE(no_strategy.count("k_bias") || no_strategy.count("N"));
+  EXPECT_TRUE(declared("db_rrt").count("N"));
+  EXPECT_FALSE(declared("rrt").count("theta"));
+  EXPECT_THROW(builtinPlanners().make("boe")->params().set("k_bias", std::string("0.5")), InputError);
+}
+
+// Whether theta matters depends on the system: refused at plan time on an all-pose system.
+TEST(PlannerParams, ThetaSetForAnAllPoseSystemIsRefusedAtPlanTime) {
+  const auto diff_drive = builtinSystems().makeDefault("diff_drive");
+  const auto unicycle = builtinSystems().makeDefault("unicycle");
+  for (const char* name : {"bboe", "gbrrt_eb", "bboe+connect"}) {
+    std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+    EXPECT_NO_THROW(planner->checkParams(*diff_drive)) << name;  // the default is no user setting
+    planner->params().set("theta", std::string("0.2"), "m.yaml");
+    try {
+      planner->checkParams(*diff_drive);
+      ADD_FAILURE() << name << ": theta accepted on diff_drive";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "m.yaml") << name;
+      EXPECT_EQ(e.field(), "theta") << name;
+    }
+    EXPECT_NO_THROW(planner->checkParams(*unicycle)) << name;
+  }
 }
 
 }  // namespace

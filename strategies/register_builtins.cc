@@ -21,6 +21,7 @@ PlannerEntry bundlePlanner(std::string name, std::string directionality, BundleR
   return {name, std::move(summary), [name, directionality, roles, defaults] {
             std::unique_ptr<Planner> planner = bboe::directionality(directionality).make(name, makeBundleExtenderFactory(roles));
             for (const auto& [key, value] : defaults) planner->params().set(key, value, "the planner's defaults");
+            planner->params().forgetSources();
             return planner;
           }};
 }

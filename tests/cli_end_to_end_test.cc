@@ -176,6 +176,16 @@ TEST_F(Cli, BadCountsSeedsAndPathsSayWhatIsWrong) {
   EXPECT_NE(output().find("is a folder, not a scenario file"), std::string::npos) << output();
 }
 
+TEST_F(Cli, ParametersThatDoNothingOrRepeatAreRefused) {
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--param", "K=3"}), 2);
+  EXPECT_NE(output().find("K: unknown parameter (known: k_bias, N, M,"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--param", "N=100", "--param", "N=200"}), 2);
+  EXPECT_NE(output().find("N: given twice"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"plan", kScenarios + "easy.yaml", "--planner", "bboe", "--param", "theta=0.2"}), 2);
+  EXPECT_NE(output().find("theta: does nothing for diff_drive"), std::string::npos) << output();
+  EXPECT_EQ(bboe({"bench", kScenarios + "easy.yaml", "--planner", "boe", "--param", "boe:k_bias=0.5", "--seeds", "1"}), 2) << output();
+}
+
 TEST_F(Cli, GeneratingTheDefaultBundleIsSaidOnceWithItsPath) {
   const fs::path cache = kWork / "fresh_cache";
   const char* previous = std::getenv("BBOE_CACHE_DIR");

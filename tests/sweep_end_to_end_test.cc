@@ -77,6 +77,11 @@ std::vector<std::string> query(const fs::path& db_path, const std::string& sql) 
 
 long count(const fs::path& db, const std::string& sql) { return std::stol(query(db, sql).at(0)); }
 
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 // Committed runs of a sweep that may not have created its database yet; 0 until it has.
 long committedRuns(const fs::path& db_path) {
   sqlite3* db = nullptr;
@@ -204,6 +209,16 @@ TEST_F(SweepEndToEnd, ADifferentManifestIsRefused) {
   EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);
 }
 
+TEST_F(SweepEndToEnd, AParameterThatDoesNothingForAScenarioStopsTheSweepBeforeAnyTrial) {
+  const fs::path manifest = writeManifest("theta", fmt::format(
+      "name: theta\nscenarios: [{}unicycle.yaml, {}easy.yaml]\nplanners:\n  - {{name: bboe, params: {{theta: 0.2}}}}\n"
+      "trials: 2\ntime_limit_s: 30\nseed: 5\n", kScenarios, kScenarios));
+  const fs::path log = kWork / "theta.log";
+  EXPECT_EQ(bboe({"sweep", manifest.string(), "--out", (kWork / "theta").string()}, log.string()), 2);
+  EXPECT_NE(readFile(log).find("theta: does nothing for diff_drive"), std::string::npos) << readFile(log);
+  EXPECT_FALSE(fs::exists(kWork / "theta" / "results.db"));
+}
+
 TEST_F(SweepEndToEnd, AMalformedManifestExitsWithTwo) {
   const fs::path bad = writeManifest("bad", "name: bad\nscenarios: []\n");
   EXPECT_EQ(bboe({"sweep", bad.string(), "--out", (kWork / "bad").string()}), 2);
@@ -230,11 +245,6 @@ TEST_F(SweepEndToEnd, KilledSweepResumesWithExactlyTheManifestsTrials) {
   ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), total);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(DISTINCT run_key) FROM runs"), total);
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // Four shards run one after another, merged: the same outcomes as the local sweep.

@@ -50,9 +50,8 @@ const ParamSpec* ParamSet::find(const std::string& name) const {
 void ParamSet::set(const std::string& name, const std::string& text, const std::string& source) {
   const ParamSpec* spec = find(name);
   if (!spec) {
-    std::string known;
-    for (const ParamSpec& s : specs_) known += (known.empty() ? "" : ", ") + s.name;
-    throw InputError(source, name, "unknown parameter (known: " + known + ")");
+    throw InputError(source, name, specs_.empty() ? "unknown parameter (this planner has none)"
+                                                  : "unknown parameter (known: " + names() + ")");
   }
   const auto bad = [&](const std::string& why) { throw InputError(source, name, why); };
   std::visit([&](auto* f) {
@@ -72,6 +71,20 @@ void ParamSet::set(const std::string& name, const std::string& text, const std::
       *f = v;
     }
   }, spec->field);
+  std::erase_if(set_by_, [&](const auto& entry) { return entry.first == name; });
+  set_by_.emplace_back(name, source);
+}
+
+const std::string* ParamSet::setBy(const std::string& name) const {
+  for (const auto& [n, source] : set_by_)
+    if (n == name) return &source;
+  return nullptr;
+}
+
+std::string ParamSet::names() const {
+  std::string list;
+  for (const ParamSpec& s : specs_) list += (list.empty() ? "" : ", ") + s.name;
+  return list;
 }
 
 void ParamSet::set(const std::string& name, const nlohmann::json& value, const std::string& source) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -41,10 +42,18 @@ class ParamSet {
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   nlohmann::json values() const;
+  // The source of the last set() of a parameter since forgetSources(): the user's settings,
+  // for checks that depend on the problem (Planner::checkParams). nullptr when not set.
+  const std::string* setBy(const std::string& name) const;
+  // After a planner's own defaults: they are not the user's settings.
+  void forgetSources() { set_by_.clear(); }
+  // "k_bias, N, theta": for messages.
+  std::string names() const;
 
  private:
   const ParamSpec* find(const std::string& name) const;
   std::vector<ParamSpec> specs_;
+  std::vector<std::pair<std::string, std::string>> set_by_;  // (name, source), in order
 };
 
 }  // namespace bboe

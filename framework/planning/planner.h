@@ -51,6 +51,10 @@ class Planner {
   // bundle, building its indexes), done before the clock starts. solve() does it itself when
   // it was not done, inside the clock.
   virtual void setup(const PlanningProblem&) {}
+  // Throws InputError(source, name) for a parameter the user set that does nothing for this
+  // system (whether it matters can depend on the system: theta has no components to bound on
+  // diff_drive). setupAndSolve calls it; sweeps call it for every scenario before any trial.
+  virtual void checkParams(const System& /*system*/) const {}
   virtual PlanResult solve(const PlanningProblem& problem, const Termination& termination) = 0;
 
  protected:

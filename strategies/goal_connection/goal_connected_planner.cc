@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "framework/solution/solution_steps.h"
+#include "strategies/extender.h"
 #include "strategies/goal_connection/goal_connection.h"
 
 namespace bboe {
@@ -26,6 +27,8 @@ class GoalConnectedPlanner final : public Planner {
 
   std::string name() const override { return name_; }
   void setup(const PlanningProblem& problem) override { inner_->setup(problem); }
+  // The inner planner's parameters are set through this one's, so the check reads these.
+  void checkParams(const System& system) const override { refuseThetaWithoutNonPose(system, params_); }
 
   PlanResult solve(const PlanningProblem& problem, const Termination& termination) override {
     const Scenario& scenario = *problem.scenario;

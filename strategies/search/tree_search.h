@@ -18,6 +18,7 @@ class TreeSearch : public Planner {
   TreeSearch(std::string name, std::unique_ptr<ExtenderFactory> extender);
   std::string name() const override { return name_; }
   void setup(const PlanningProblem& problem) final { extender_->prepare(problem); }
+  void checkParams(const System& system) const final { extender_->checkParams(system, params_); }
   PlanResult solve(const PlanningProblem& problem, const Termination& termination) final;
 
  protected:

@@ -30,6 +30,9 @@ class EdgeSelection {
 struct EdgeSelectionEntry {
   std::string name;
   std::string summary;
+  // The SelectionOptions it reads, by parameter name ("N", "M", "K"): a planner declares only
+  // the parameters of the strategies it uses.
+  std::vector<std::string> reads;
   std::function<std::unique_ptr<EdgeSelection>(const SelectionOptions&)> make;
 };
 
@@ -44,6 +47,7 @@ EdgeSelectionEntry rankTableSkipNEntry();
 
 const std::vector<EdgeSelectionEntry>& edgeSelections();
 // Throws InputError("strategy", name, ...) when unknown.
+const EdgeSelectionEntry& edgeSelection(const std::string& name);
 std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options);
 
 // M = |beta_near| / N, at least 1: the size of beta_random and (with the best edge) of beta_biased.

@@ -16,10 +16,14 @@ const std::vector<EdgeSelectionEntry>& edgeSelections() {
   return entries;
 }
 
-std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options) {
+const EdgeSelectionEntry& edgeSelection(const std::string& name) {
   for (const EdgeSelectionEntry& e : edgeSelections())
-    if (e.name == name) return e.make(options);
+    if (e.name == name) return e;
   throw InputError("strategy", name, "unknown edge-selection strategy");
+}
+
+std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options) {
+  return edgeSelection(name).make(options);
 }
 
 std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vector<int>& positions) {

@@ -19,6 +19,7 @@ class FullBoe final : public EdgeSelection {
 
 EdgeSelectionEntry fullBoeEntry() {
   return {"full_boe", "BoE: propagate every near edge, keep the valid one ending closest to the target",
+          {},
           [](const SelectionOptions&) { return std::make_unique<FullBoe>(); }};
 }
 

@@ -16,6 +16,7 @@ class RandomSingle final : public EdgeSelection {
 
 EdgeSelectionEntry randomSingleEntry() {
   return {"random_single", "Alg. 3: one random near edge",
+          {},
           [](const SelectionOptions&) { return std::make_unique<RandomSingle>(); }};
 }
 

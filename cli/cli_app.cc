@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <thread>
 
@@ -18,6 +19,11 @@ std::function<void()> guarded(CliContext& ctx, std::function<int()> body) {
     try {
       ctx.exit_code = body();
     } catch (const InputError& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      ctx.exit_code = 2;
+    } catch (const std::exception& e) {
+      // What the surroundings refuse (a database that cannot be opened, a file system error):
+      // one line and exit 2, as for bad input, never a crash. Committed results stay as they are.
       fmt::print(stderr, "error: {}\n", e.what());
       ctx.exit_code = 2;
     }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 
+#include "framework/core/directories.h"
 #include "framework/core/input_error.h"
 
 namespace bboe {
@@ -72,7 +73,7 @@ std::optional<double> unlessNegative(double value) { return value < 0.0 ? std::n
 
 ResultsDatabase::ResultsDatabase(const std::string& dir, const std::optional<ShardSpec>& shard)
     : shard_(shard),
-      connection_((std::filesystem::create_directories(shard ? std::filesystem::path(dir) / "shards" : std::filesystem::path(dir)),
+      connection_((createDirectories(shard ? std::filesystem::path(dir) / "shards" : std::filesystem::path(dir)),
                    shard ? (std::filesystem::path(dir) / "shards" / fmt::format("{}.db", shard->index)).string()
                          : (std::filesystem::path(dir) / "results.db").string()),
                   SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "framework/core/directories.h"
 #include "framework/core/input_error.h"
 #include "framework/solution/solution.h"
 
@@ -87,7 +88,7 @@ std::vector<int> parseShardList(const std::string& text, int shards, const std::
 
 SubmittedJobs writeSlurmJobs(const SlurmJobOptions& o, bool submit) {
   const fs::path dir = fs::path(o.out) / "slurm";
-  fs::create_directories(dir);
+  createDirectories(dir);
   const fs::path sweep = dir / "sweep.sbatch";
   const fs::path merge = dir / "merge.sbatch";
   writeFileAtomically(sweep.string(), sweepArrayScript(o));

@@ -11,6 +11,7 @@
 #include "experiments/trial_plan.h"
 #include "experiments/trial_runner.h"
 #include "framework/planning/planner_registry.h"
+#include "framework/core/directories.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/scenario.h"
 
@@ -46,7 +47,7 @@ SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, cons
   ResultsDatabase db(out_dir, shard);
   db.bindManifest(manifest, shard ? planned : std::vector<TrialSpec>{});
   const std::filesystem::path solutions_dir = std::filesystem::path(out_dir) / "solutions";
-  std::filesystem::create_directories(solutions_dir);
+  createDirectories(solutions_dir);
 
   const std::set<std::string> finished = db.finishedKeys();
   std::vector<TrialSpec> pending;

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -332,6 +333,76 @@ TEST_F(SweepEndToEnd, AKilledShardResumesWithoutLosingOrRepeatingATrial) {
   // What was committed before the kill is still there, unchanged.
   const std::vector<std::string> after = query(shard, "SELECT run_key, seed, cost, verdict FROM runs ORDER BY run_key");
   for (const std::string& row : committed) EXPECT_NE(std::find(after.begin(), after.end(), row), after.end()) << row;
+}
+
+// Twenty SIGKILLs at random moments (fixed seed), then a run to the end: every trial once,
+// every solved run with its file, and a database SQLite finds intact.
+TEST_F(SweepEndToEnd, TwentyKillsAtRandomMomentsLoseAndRepeatNothing) {
+  const fs::path out = kWork / "twenty_kills";
+  const fs::path manifest = writeManifest("kills", tinyManifest("kills", 60));
+  const long total = 2 * 4 * 60;
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> delay_ms(5, 60);
+  int interrupted = 0;
+  // Until twenty kills have landed mid-sweep (a kill after the end interrupts nothing).
+  for (int attempt = 0; interrupted < 20 && attempt < 60; ++attempt) {
+    ChildProcess sweep({BBOE_EXECUTABLE, "--threads", "2", "sweep", manifest.string(), "--out", out.string()},
+                       (kWork / "twenty_kills.log").string());
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    sweep.kill(SIGKILL);
+    if (sweep.wait() == -SIGKILL) ++interrupted;
+  }
+  ASSERT_EQ(interrupted, 20) << "the sweep ended before twenty kills landed; make the manifest longer";
+  ASSERT_LT(committedRuns(out / "results.db"), total);
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs"), total);
+  EXPECT_EQ(count(out / "results.db", "SELECT COUNT(DISTINCT run_key) FROM runs"), total);
+  EXPECT_EQ(query(out / "results.db", "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
+  for (const std::string& file : query(out / "results.db", "SELECT solution_file FROM runs WHERE solved = 1")) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+  }
+  // The outcomes are those of an uninterrupted sweep.
+  const fs::path clean = kWork / "no_kills";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", clean.string()}), 0);
+  const std::string outcomes = "SELECT run_key, seed, solved, status, cost, iterations, verdict FROM runs ORDER BY run_key";
+  EXPECT_EQ(query(out / "results.db", outcomes), query(clean / "results.db", outcomes));
+}
+
+// An output folder that cannot be written: one line, exit 2, and what was committed stays.
+TEST_F(SweepEndToEnd, AnUnwritableOutputFolderExitsTwoAndKeepsWhatWasCommitted) {
+  const fs::path file = kWork / "a_regular_file";
+  std::ofstream(file) << "not a folder\n";
+  const fs::path log = kWork / "unwritable.log";
+  EXPECT_EQ(bboe({"sweep", manifest_, "--out", (file / "results").string()}, log.string()), 2);
+  const std::string first_message = readFile(log);
+  EXPECT_NE(first_message.find("cannot create the folder"), std::string::npos) << first_message;
+  EXPECT_EQ(std::count(first_message.begin(), first_message.end(), '\n'), 1) << first_message;
+
+  // A sweep interrupted after a few trials, whose solutions folder then turns into a file.
+  const fs::path out = kWork / "unwritable_solutions";
+  const fs::path manifest = writeManifest("unwritable", tinyManifest("unwritable", 4));
+  {
+    ChildProcess sweep({BBOE_EXECUTABLE, "--threads", "1", "sweep", manifest.string(), "--out", out.string()},
+                       (kWork / "unwritable_first.log").string());
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (committedRuns(out / "results.db") < 3) {
+      ASSERT_LT(std::chrono::steady_clock::now(), give_up);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    sweep.kill(SIGKILL);
+    sweep.wait();
+  }
+  const std::string rows = "SELECT run_key, seed, cost, verdict, solution_file FROM runs ORDER BY run_key";
+  const std::vector<std::string> committed = query(out / "results.db", rows);
+  ASSERT_LT(committed.size(), 32u);
+  fs::rename(out / "solutions", out / "solutions.moved");
+  std::ofstream(out / "solutions") << "not a folder\n";
+  const fs::path second = kWork / "unwritable_second.log";
+  EXPECT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}, second.string()), 2);
+  const std::string second_message = readFile(second);
+  EXPECT_EQ(std::count(second_message.begin(), second_message.end(), '\n'), 1) << second_message;
+  EXPECT_EQ(query(out / "results.db", rows), committed);
+  EXPECT_EQ(query(out / "results.db", "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
 }
 
 TEST_F(SweepEndToEnd, ExportWritesOneOmplLogPerScenario) {

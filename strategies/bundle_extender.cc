@@ -149,6 +149,9 @@ class BundleExtender final : public Extender {
 
  private:
   std::optional<Expansion> tryEdge(std::uint32_t edge, const State& node, TreeDirection direction, PlannerStatistics& stats) {
+    // The clock every kDeadlineCheck tries (a read costs far less than one propagation): past
+    // the budget, the rest of a long expansion tries nothing.
+    if (past_deadline_ || (++tries_ % kDeadlineCheck == 0 && (past_deadline_ = pastDeadline()))) return std::nullopt;
     ++stats.propagation_attempts;
     EdgeMotion motion;
     {
@@ -180,6 +183,9 @@ class BundleExtender final : public Extender {
     return lists[static_cast<std::size_t>(node)];
   }
 
+  static constexpr std::uint64_t kDeadlineCheck = 16;
+  std::uint64_t tries_ = 0;
+  bool past_deadline_ = false;
   BundleExtenderOptions options_;
   RankTables tables_;
   std::vector<std::vector<std::uint32_t>> tried_[2];

@@ -9,6 +9,7 @@
 
 #include "framework/core/random.h"
 #include "framework/planning/param_set.h"
+#include "framework/planning/termination.h"
 #include "framework/planning/planner.h"
 #include "strategies/expansion.h"
 
@@ -36,6 +37,16 @@ class Extender {
   virtual bool expandsFully() const { return false; }
   virtual void extendAll(const State& /*node*/, TreeDirection /*direction*/, PlannerStatistics& /*stats*/,
                          std::vector<Expansion>& /*out*/) {}
+
+  // The budget's end. Searches check their termination between iterations; an extender whose
+  // one expansion can take milliseconds (BoE's: every near edge) also stops at it.
+  void setDeadline(Termination::Clock::time_point deadline) { deadline_ = deadline; }
+
+ protected:
+  bool pastDeadline() const { return Termination::Clock::now() >= deadline_; }
+
+ private:
+  Termination::Clock::time_point deadline_ = Termination::Clock::time_point::max();
 };
 
 // Owns the extender's declared options; makes one extender per solve.

@@ -111,6 +111,12 @@ std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace
   // Excluded edges are found and dropped like any other, so the query asks for that many more.
   constexpr std::size_t kNeighbours = 4;
   const std::size_t excluded = ws.excluded ? ws.excluded->size() : 0;
+  // nanoflann's k-nearest result set inserts in order, O(k^2): past a few dozen excluded edges
+  // (Db-RRT's and skip_tried's nodes that have tried thousands) one linear pass over the
+  // distances is cheaper. Measured on hard (db_rrt, seed 1, 1 s): the index at any count spent
+  // 81 % of the time in that search, and one ranking took up to 24 ms.
+  constexpr std::size_t kMostExcludedForTheIndex = 64;
+  if (excluded > kMostExcludedForTheIndex) return std::nullopt;
   ws.pose_matches.clear();
   double bound = 0.0;
   const double target[3] = {ws.local_target[0], ws.local_target[1], ws.local_target[2]};

@@ -21,6 +21,7 @@ class Termination {
   double remainingSeconds() const { return std::chrono::duration<double>(deadline_ - Clock::now()).count(); }
   std::uint64_t maxIterations() const { return max_iterations_; }
   Clock::time_point start() const { return start_; }
+  Clock::time_point deadline() const { return deadline_; }
 
  private:
   Clock::time_point start_;

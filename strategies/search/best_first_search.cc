@@ -23,6 +23,13 @@
 #include "strategies/search/witness_set.h"
 
 namespace bboe {
+
+namespace {
+
+// Children judged between two clock reads when a full expansion is added to the tree.
+constexpr std::size_t kChildrenPerClockRead = 64;
+
+}  // namespace
 namespace {
 
 struct BestFirstOptions {
@@ -87,7 +94,10 @@ class BestFirstSearch final : public TreeSearch {
       run.extender.extendAll(tree.node(v).state, TreeDirection::kForward, run.stats, children);
       int greedy = -1;
       bool solved = false;
-      for (const Expansion& e : children) {
+      for (std::size_t i = 0; i < children.size(); ++i) {
+        // A full expansion adds thousands of children; past the budget the rest are dropped.
+        if (i % kChildrenPerClockRead == kChildrenPerClockRead - 1 && run.termination.remainingSeconds() <= 0.0) break;
+        const Expansion& e = children[i];
         const int c = tree.add(v, e);
         expanded.push_back(0);
         if (run.scenario.goal.contains(e.new_state)) {
@@ -115,6 +125,7 @@ class BestFirstSearch final : public TreeSearch {
       if (greedy >= 0 && h(tree.node(greedy).state) < h(tree.node(v).state)) head = greedy;
     }
     run.stats.forward_tree_size = tree.size();
+    stopClock(run);  // the pictures below are output, not planning
     run.result.forward_tree = tree.sketch();
   }
 

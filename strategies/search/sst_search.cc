@@ -72,6 +72,7 @@ class SstSearch final : public TreeSearch {
       }
     }
     run.stats.forward_tree_size = tree.size();
+    stopClock(run);  // the pictures below are output, not planning
     run.result.forward_tree = tree.sketch();
   }
 

@@ -23,9 +23,9 @@ PlanResult TreeSearch::solve(const PlanningProblem& problem, const Termination& 
   s.start = scenario.start;
 
   std::unique_ptr<Extender> extender = extender_->make(problem);
+  extender->setDeadline(termination.deadline());
   Run run{scenario, *scenario.system, *extender, Rng(problem.seed), termination, result.statistics, result};
-  search(run);
-  s.time_s = termination.elapsedSeconds();
+  search(run);  // it stops the clock (stopClock)
   s.statistics = result.statistics.toJson();
   return result;
 }

@@ -35,6 +35,9 @@ class TreeSearch : public Planner {
   virtual void search(Run& run) = 0;
   // Fills the result's solution from the forward tree's node `goal_node`.
   void finish(Run& run, const SearchTree& forward, int goal_node) const;
+  // Records the planning time (solution.time_s): every search calls it once its loop ends,
+  // before it draws its trees, which can take milliseconds for BoE's.
+  static void stopClock(Run& run) { run.result.solution.time_s = run.termination.elapsedSeconds(); }
 
  private:
   std::string name_;

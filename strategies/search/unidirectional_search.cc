@@ -44,6 +44,7 @@ class UnidirectionalSearch final : public TreeSearch {
       }
     }
     run.stats.forward_tree_size = forward.size();
+    stopClock(run);  // the pictures below are output, not planning
     run.result.forward_tree = forward.sketch();
   }
 

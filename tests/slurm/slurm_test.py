@@ -182,6 +182,14 @@ def rows(db, sql=OUTCOMES):
         return connection.execute(sql).fetchall()
 
 
+def committed(db):
+    """Runs committed so far; 0 while the task has not yet created the database or its tables."""
+    try:
+        return rows(db, "SELECT COUNT(*) FROM runs")[0][0] if db.exists() else 0
+    except sqlite3.OperationalError:
+        return 0
+
+
 def submit(bboe, cluster, manifest_path, out, shards, *extra):
     output = run([bboe, "slurm", str(manifest_path), "--out", str(out), "--shards", str(shards), "--cpus-per-task", "1",
                   "--submit", *extra], cluster.env).stdout
@@ -239,7 +247,7 @@ def main():
         array, merge = submit(bboe, cluster, slow, out, 2)
         shard = out / "shards" / "1.db"
         deadline = time.monotonic() + 120
-        while not (shard.exists() and rows(shard, "SELECT COUNT(*) FROM runs")[0][0] >= 1):
+        while committed(shard) < 1:
             check(time.monotonic() < deadline, "shard 1 committed nothing within 120 s")
             time.sleep(0.05)
         run(["scancel", f"{array}_1"], cluster.env)

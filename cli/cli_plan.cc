@@ -55,6 +55,7 @@ int runPlan(const PlanArguments& args, const CliContext& ctx) {
   PlanningProblem problem;
   problem.scenario = &scenario;
   problem.seed = args.seed;
+  problem.sketch_trees = !args.svg.empty();
   useBundleFile(args.bundle, *scenario.system, bundle, problem);
 
   PlanResult result = setupAndSolve(*planner, problem, args.time_limit_s, args.max_iterations);

@@ -25,6 +25,8 @@ struct PlanningProblem {
   const EdgeBundle* bundle = nullptr;
   std::string bundle_label = "default";  // recorded with the results
   std::uint64_t seed = 1;
+  // Fill PlanResult's tree sketches (for pictures, `bboe plan --svg`): off, they cost nothing.
+  bool sketch_trees = false;
 };
 
 // A tree's (x, y) skeleton, for pictures.

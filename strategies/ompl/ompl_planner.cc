@@ -127,7 +127,7 @@ PlanResult OmplPlanner::solve(const PlanningProblem& problem, const Termination&
   stats.propagation_attempts = counters.control_samples;
   stats.collision_checks = counters.validity_checks;
   stats.phases = counters.phases;
-  result.forward_tree = sketch(data, *ompl_problem.si->getStateSpace());
+  if (problem.sketch_trees) result.forward_tree = sketch(data, *ompl_problem.si->getStateSpace());
   s.statistics = stats.toJson();
   s.statistics["graph_states"] = data.numVertices();
   s.statistics["integration_steps"] = counters.integration_steps;

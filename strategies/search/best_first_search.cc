@@ -125,8 +125,8 @@ class BestFirstSearch final : public TreeSearch {
       if (greedy >= 0 && h(tree.node(greedy).state) < h(tree.node(v).state)) head = greedy;
     }
     run.stats.forward_tree_size = tree.size();
-    stopClock(run);  // the pictures below are output, not planning
-    run.result.forward_tree = tree.sketch();
+    stopClock(run);  // the pictures are output, not planning
+    if (run.sketch_trees) run.result.forward_tree = tree.sketch();
   }
 
   template <typename Usable, typename H>

@@ -169,9 +169,11 @@ class BidirectionalSearch final : public TreeSearch {
     }
     run.stats.forward_tree_size = forward.size();
     run.stats.reverse_tree_size = reverse.size();
-    stopClock(run);  // the pictures below are output, not planning
-    run.result.forward_tree = forward.sketch();
-    run.result.reverse_tree = reverse.sketch();
+    stopClock(run);  // the pictures are output, not planning
+    if (run.sketch_trees) {
+      run.result.forward_tree = forward.sketch();
+      run.result.reverse_tree = reverse.sketch();
+    }
   }
 
   BidirectionalOptions o_;

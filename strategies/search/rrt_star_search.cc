@@ -274,8 +274,8 @@ void RrtStarSearch::search(Run& run) {
     run.stats.first_solution_cost = growth.firstSolutionCost();
   }
   run.stats.forward_tree_size = growth.tree().size();
-  stopClock(run);  // the pictures below are output, not planning
-  run.result.forward_tree = growth.tree().tree().sketch();
+  stopClock(run);  // the pictures are output, not planning
+  if (run.sketch_trees) run.result.forward_tree = growth.tree().tree().sketch();
 }
 
 }  // namespace

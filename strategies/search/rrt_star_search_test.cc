@@ -44,6 +44,7 @@ class RrtStarTest : public ::testing::Test {
     PlanningProblem problem;
     problem.scenario = &scenario_;
     problem.seed = seed;
+    problem.sketch_trees = true;
     return planner->solve(problem, termination);
   }
 

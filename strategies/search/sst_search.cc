@@ -72,8 +72,8 @@ class SstSearch final : public TreeSearch {
       }
     }
     run.stats.forward_tree_size = tree.size();
-    stopClock(run);  // the pictures below are output, not planning
-    run.result.forward_tree = tree.sketch();
+    stopClock(run);  // the pictures are output, not planning
+    if (run.sketch_trees) run.result.forward_tree = tree.sketch();
   }
 
   int bestNear(const System& system, const SearchTree& tree, const std::vector<char>& active, const State& target,

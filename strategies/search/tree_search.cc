@@ -24,7 +24,7 @@ PlanResult TreeSearch::solve(const PlanningProblem& problem, const Termination& 
 
   std::unique_ptr<Extender> extender = extender_->make(problem);
   extender->setDeadline(termination.deadline());
-  Run run{scenario, *scenario.system, *extender, Rng(problem.seed), termination, result.statistics, result};
+  Run run{scenario, *scenario.system, *extender, Rng(problem.seed), termination, result.statistics, result, problem.sketch_trees};
   search(run);  // it stops the clock (stopClock)
   s.statistics = result.statistics.toJson();
   return result;

@@ -30,6 +30,7 @@ class TreeSearch : public Planner {
     const Termination& termination;
     PlannerStatistics& stats;
     PlanResult& result;
+    bool sketch_trees;  // PlanningProblem::sketch_trees
   };
   // Grows the trees until solved or terminated; records the solution with finish().
   virtual void search(Run& run) = 0;

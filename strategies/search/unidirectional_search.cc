@@ -44,8 +44,8 @@ class UnidirectionalSearch final : public TreeSearch {
       }
     }
     run.stats.forward_tree_size = forward.size();
-    stopClock(run);  // the pictures below are output, not planning
-    run.result.forward_tree = forward.sketch();
+    stopClock(run);  // the pictures are output, not planning
+    if (run.sketch_trees) run.result.forward_tree = forward.sketch();
   }
 
   double goal_bias_ = 0.05;

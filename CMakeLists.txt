@@ -13,6 +13,7 @@ option(BBOE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BBOE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(BBOE_WITH_OMPL "Build the OMPL peers when OMPL is found" ON)
 option(BBOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BBOE_FUZZ "Build the libFuzzer targets (clang; with ASan and UBSan)" OFF)
 
 include(third_party_configs/dependencies.cmake)
 include(third_party_configs/bboe_helpers.cmake)
@@ -24,6 +25,11 @@ if(BBOE_SANITIZE)
   # vptr is off: CGAL's arrangement (obstacle union area) downcasts its DCEL records from base
   # to derived types by design, which the vptr check reports inside CGAL's own headers.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(BBOE_FUZZ)
+  # Coverage for libFuzzer in every library; the targets link the fuzzer's main (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 add_compile_options(-Wall -Wextra)
@@ -42,6 +48,9 @@ add_subdirectory(experiments)
 # The command line sits above every library it drives: framework, strategies and experiments.
 add_subdirectory(cli)
 add_subdirectory(tests)
+if(BBOE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # The one library every executable, test and benchmark links.
 add_library(bboe_all INTERFACE)

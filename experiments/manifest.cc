@@ -271,7 +271,9 @@ std::uint64_t Manifest::hash() const {
   return bundleChecksum(text.data(), text.size());
 }
 
-Manifest parseManifest(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
+namespace {
+
+Manifest parseManifestNodes(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   YAML::Node document;
   try {
     document = YAML::Load(yaml_text);
@@ -294,6 +296,12 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& source, 
   m.seed = integer(required(root, "seed"), 0);
   if (const Node smooth = root.child("smooth"); smooth.present()) m.smooth = parseSmoothing(smooth);
   return m;
+}
+
+}  // namespace
+
+Manifest parseManifest(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
+  return withYamlErrorsAsInputErrors(source, [&] { return parseManifestNodes(yaml_text, source, base_dir); });
 }
 
 Manifest loadManifest(const std::string& path) {

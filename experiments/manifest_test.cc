@@ -57,6 +57,12 @@ TEST(Manifest, ParsesAGridOfParameters) {
   EXPECT_EQ(m.trialCount(), 10u);
 }
 
+// Inputs the fuzzers crashed on (tests/data/fuzz_regressions/): refused with one InputError.
+TEST(FuzzRegressions, AManifestWithAnInvalidNodeIsRefused) {
+  const std::string path = std::string(BBOE_SOURCE_DIR) + "/tests/data/fuzz_regressions/manifest-invalid-node.yaml";
+  EXPECT_THROW(loadManifest(path), InputError);
+}
+
 // Every manifest shipped in experiments/ loads, the smoothing ones with their options.
 TEST(Manifest, EveryShippedManifestLoads) {
   int loaded = 0;

@@ -1,5 +1,7 @@
 #include "systems/system_registry.h"
 
+#include "framework/core/yaml_errors.h"
+
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -92,7 +94,9 @@ std::shared_ptr<const System> SystemRegistry::makeDefault(const std::string& nam
 std::shared_ptr<const System> SystemRegistry::makeFromModelFile(const std::string& name_or_alias,
                                                                 const std::string& model_path) const {
   const SystemEntry& entry = require(name_or_alias);
-  return entry.factory(asAskedFor(loadModelOverDefaults(entry, model_path), entry, name_or_alias), model_path);
+  return withYamlErrorsAsInputErrors(model_path, [&] {
+    return entry.factory(asAskedFor(loadModelOverDefaults(entry, model_path), entry, name_or_alias), model_path);
+  });
 }
 
 void registerBuiltinSystems(SystemRegistry& registry) {

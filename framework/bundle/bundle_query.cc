@@ -1,5 +1,7 @@
 #include "framework/bundle/bundle_query.h"
 
+#include "framework/core/target_clones.h"
+
 #include <algorithm>
 #include <array>
 #include <numbers>
@@ -153,7 +155,7 @@ double BundleQuery::squaredDistance(std::uint32_t edge, EdgeDirection direction,
 }
 
 // AVX2 where the processor has it (no FMA, so the rounding is that of the scalar code).
-__attribute__((target_clones("avx2", "default"))) void BundleQuery::squaredDistances(
+BBOE_AVX2_CLONES void BundleQuery::squaredDistances(
     const double* const* columns, const State& local_target, const std::uint32_t* subset, std::size_t count,
     double* out) const {
   const State& weights = system_->distanceWeights();

@@ -1,5 +1,7 @@
 #include "framework/bundle/ranked_edges.h"
 
+#include "framework/core/target_clones.h"
+
 #include <algorithm>
 #include <bit>
 #include <numeric>
@@ -17,7 +19,7 @@ std::uint64_t rankingKey(double squared_distance, std::uint32_t position) {
 }
 
 // AVX2 where the processor has it: the key pass runs over every near edge.
-__attribute__((target_clones("avx2", "default"))) void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
+BBOE_AVX2_CLONES void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
   distances_ = squared_distances;
   edges_ = edges;
   count_ = count;

@@ -201,7 +201,9 @@ GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::share
 
 }  // namespace
 
-Scenario parseScenario(const std::string& yaml_text, const std::string& source_name, const SystemRegistry& systems) {
+namespace {
+
+Scenario parseScenarioNodes(const std::string& yaml_text, const std::string& source_name, const SystemRegistry& systems) {
   const YamlField root = YamlField::parseDocument(yaml_text, source_name);
   const std::optional<YamlField> name = root.optional("name");
 
@@ -223,6 +225,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   const std::string scenario_name =
       name ? name->text() : std::filesystem::path(source_name).stem().string();
   return Scenario{scenario_name, "", std::move(system), std::move(world), std::move(start), std::move(goal_region)};
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& source_name, const SystemRegistry& systems) {
+  return withYamlErrorsAsInputErrors(source_name, [&] { return parseScenarioNodes(yaml_text, source_name, systems); });
 }
 
 Scenario loadScenario(const std::string& path, const SystemRegistry& systems) {

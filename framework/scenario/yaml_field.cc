@@ -20,6 +20,8 @@ YamlField YamlField::parseDocument(const std::string& text, const std::string& s
 }
 
 InputError YamlField::error(const std::string& message) const {
+  // A node looked up under a key that is not there has no mark (yaml-cpp throws for it).
+  if (!node_.IsDefined()) return InputError(source_, path_, message);
   const YAML::Mark mark = node_.Mark();
   if (mark.is_null()) return InputError(source_, path_, message);
   return InputError(source_, path_, fmt::format("{} (line {})", message, mark.line + 1));

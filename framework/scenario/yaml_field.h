@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "framework/core/input_error.h"
+#include "framework/core/yaml_errors.h"
 
 namespace bboe {
 

@@ -92,7 +92,9 @@ void addScenarioFile(const Node& path_node, int trials, std::string label, const
                      std::vector<ManifestScenario>& out) {
   const std::filesystem::path relative = path_node.field().text();
   const std::filesystem::path path = (base_dir / relative).lexically_normal();
-  if (!std::filesystem::is_regular_file(path)) path_node.fail("no such scenario file: " + path.string());
+  // The error_code form: a name the file system refuses (too long, say) is a missing file too.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) path_node.fail("no such scenario file: " + path.string());
   out.push_back({label.empty() ? path.stem().string() : std::move(label), path.string(), "", 0, trials});
 }
 

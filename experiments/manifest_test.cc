@@ -58,9 +58,10 @@ TEST(Manifest, ParsesAGridOfParameters) {
 }
 
 // Inputs the fuzzers crashed on (tests/data/fuzz_regressions/): refused with one InputError.
-TEST(FuzzRegressions, AManifestWithAnInvalidNodeIsRefused) {
-  const std::string path = std::string(BBOE_SOURCE_DIR) + "/tests/data/fuzz_regressions/manifest-invalid-node.yaml";
-  EXPECT_THROW(loadManifest(path), InputError);
+TEST(FuzzRegressions, ManifestsTheFuzzerCrashedOnAreRefused) {
+  for (const char* name : {"manifest-invalid-node.yaml", "manifest-name-too-long.yaml"}) {
+    EXPECT_THROW(loadManifest(std::string(BBOE_SOURCE_DIR) + "/tests/data/fuzz_regressions/" + name), InputError) << name;
+  }
 }
 
 // Every manifest shipped in experiments/ loads, the smoothing ones with their options.

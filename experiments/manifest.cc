@@ -244,6 +244,12 @@ std::optional<SmoothingOptions> parseSmoothing(const Node& node) {
 
 }  // namespace
 
+std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const std::string& source) {
+  std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
+  for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, source);
+  return planner;
+}
+
 nlohmann::json Manifest::canonical() const {
   nlohmann::json scenario_list = nlohmann::json::array();
   for (const ManifestScenario& s : scenarios) {

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "framework/planning/planner.h"
 #include "framework/smoothing/smoother.h"
 
 namespace bboe {
@@ -31,6 +33,9 @@ struct PlannerConfig {
   nlohmann::json params = nlohmann::json::object();  // key -> value, as the planner parsed it
   std::string label;  // "bboe" or "bboe[N=500,k_bias=0.85]": unique within the manifest
 };
+
+// The configuration's planner with its parameters set; `source` names the manifest in errors.
+std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const std::string& source);
 
 struct Manifest {
   std::string name;

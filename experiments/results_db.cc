@@ -100,22 +100,27 @@ void ResultsDatabase::createSchema() {
   transaction.commit();
 }
 
+std::string sweepRecord(SqliteConnection& db, const std::string& key) {
+  SqliteStatement query = db.prepare("SELECT value FROM bboe_sweep WHERE key = ?");
+  query.bind(1, key);
+  return query.step() ? query.text(0) : "";
+}
+
 void ResultsDatabase::bindManifest(const Manifest& manifest, const std::vector<TrialSpec>& planned) {
   const std::string hash = fmt::format("{:016x}", manifest.hash());
-  SqliteStatement query = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'manifest_hash'");
-  if (!query.step()) {
+  const std::string stored_hash = sweepRecord(connection_, "manifest_hash");
+  if (stored_hash.empty()) {
     insertSetup(manifest, planned);
-  } else if (query.text(0) != hash) {
-    SqliteStatement name = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'manifest_name'");
-    const std::string other = name.step() ? name.text(0) : "?";
+  } else if (stored_hash != hash) {
+    const std::string other = sweepRecord(connection_, "manifest_name");
     throw InputError(path(), "manifest",
                      fmt::format("holds the results of manifest '{}' (hash {}), not of {} ('{}', hash {}); use another --out folder",
-                                 other, query.text(0), manifest.source, manifest.name, hash));
+                                 other.empty() ? "?" : other, stored_hash, manifest.source, manifest.name, hash));
   }
   if (shard_) {
-    SqliteStatement stored = connection_.prepare("SELECT value FROM bboe_sweep WHERE key = 'shard'");
     const std::string mine = fmt::format("{}/{}", shard_->index, shard_->count);
-    const std::string recorded = stored.step() ? stored.text(0) : "(none)";
+    const std::string stored = sweepRecord(connection_, "shard");
+    const std::string recorded = stored.empty() ? "(none)" : stored;
     if (recorded != mine) {
       throw InputError(path(), "shard", fmt::format("holds shard {} of this manifest, not {}; use another --out folder",
                                                     recorded, mine));

@@ -21,6 +21,10 @@
 
 namespace bboe {
 
+// A value the sweep recorded in a results or shard database's bboe_sweep table ("" when absent):
+// manifest_hash, manifest_name, shard, ...
+std::string sweepRecord(SqliteConnection& db, const std::string& key);
+
 class ResultsDatabase {
  public:
   // Opens (creating when needed) DIR/results.db, or a shard's DIR/shards/I.db.

@@ -25,16 +25,10 @@ struct ShardFile {
   int index = 0, count = 0;
 };
 
-std::string metaValue(SqliteConnection& db, const std::string& key) {
-  SqliteStatement query = db.prepare("SELECT value FROM bboe_sweep WHERE key = ?");
-  query.bind(1, key);
-  return query.step() ? query.text(0) : "";
-}
-
 ShardFile readShard(const fs::path& path) {
   SqliteConnection db(path.string(), SQLITE_OPEN_READONLY);
-  ShardFile shard{path, metaValue(db, "manifest_hash"), metaValue(db, "manifest_name")};
-  const std::string spec = metaValue(db, "shard");
+  ShardFile shard{path, sweepRecord(db, "manifest_hash"), sweepRecord(db, "manifest_name")};
+  const std::string spec = sweepRecord(db, "shard");
   const std::size_t slash = spec.find('/');
   if (shard.hash.empty() || slash == std::string::npos) {
     throw InputError(path.string(), "shard", "not a shard database of `bboe sweep --shard`");
@@ -83,7 +77,7 @@ MergeReport mergeShards(const std::string& dir) {
     SqliteConnection existing(merged_path.string(), SQLITE_OPEN_READONLY);
     SqliteStatement has_meta = existing.prepare("SELECT COUNT(*) FROM sqlite_master WHERE name = 'bboe_sweep'");
     has_meta.step();
-    if (has_meta.integer(0) > 0) bound = metaValue(existing, "manifest_hash");
+    if (has_meta.integer(0) > 0) bound = sweepRecord(existing, "manifest_hash");
   }
   const ShardFile* reference = &shards.front();
   if (!bound.empty()) {

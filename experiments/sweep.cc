@@ -10,7 +10,6 @@
 #include "experiments/sweep_progress.h"
 #include "experiments/trial_plan.h"
 #include "experiments/trial_runner.h"
-#include "framework/planning/planner_registry.h"
 #include "framework/core/directories.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/scenario.h"
@@ -31,8 +30,7 @@ std::vector<Scenario> loadScenarios(const Manifest& manifest, const SystemRegist
 // Parameters that do nothing for a scenario's system stop the sweep before any trial runs.
 void checkPlannerParams(const Manifest& manifest, const std::vector<Scenario>& scenarios) {
   for (const PlannerConfig& config : manifest.planners) {
-    std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
-    for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
+    const std::unique_ptr<Planner> planner = makePlanner(config, manifest.source);
     for (const Scenario& scenario : scenarios) planner->checkParams(*scenario.system);
   }
 }

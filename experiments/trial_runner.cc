@@ -4,7 +4,6 @@
 #include <exception>
 
 #include "experiments/child_process_trial.h"
-#include "framework/planning/planner_registry.h"
 #include "framework/validation/validator.h"
 
 namespace bboe {
@@ -18,8 +17,7 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
     if (plannerNeedsOwnProcess(config.planner)) {
       result = planInChildProcess(scenario, config, spec, manifest);
     } else {
-      std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
-      for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, manifest.source);
+      std::unique_ptr<Planner> planner = makePlanner(config, manifest.source);
       PlanningProblem problem;
       problem.scenario = &scenario;
       problem.seed = spec.seed;

@@ -32,9 +32,9 @@ constexpr double kJoinTolerance = 1e-3;
 class SteppedPath {
  public:
   SteppedPath(const System& system, const Solution& solution)
-      : controls_(stepControls(solution, system)), states_(stepStates(solution.start, controls_, system)) {
-    measure();
-  }
+      : controls_(stepControls(solution, system)),
+        states_(stepStates(solution.start, controls_, system)),
+        length_(prefixLengths(states_)) {}
 
   std::size_t steps() const { return controls_.size(); }
   const State& state(std::size_t k) const { return states_[k]; }
@@ -58,21 +58,20 @@ class SteppedPath {
       if (!checker.isValid(states.back(), ws)) return false;
     }
     if (!scenario.goal.contains(states.back())) return false;
-    double length = 0.0;
-    for (std::size_t k = 0; k + 1 < states.size(); ++k) length += System::positionDistance(states[k], states[k + 1]);
-    if (length + kMinGain >= this->length()) return false;  // an optimised steer may wander
+    std::vector<double> length = prefixLengths(states);
+    if (length.back() + kMinGain >= this->length()) return false;  // an optimised steer may wander
     controls_ = std::move(controls);
     states_ = std::move(states);
-    measure();
+    length_ = std::move(length);
     return true;
   }
 
  private:
-  void measure() {
-    length_.assign(1, 0.0);
-    for (std::size_t k = 0; k + 1 < states_.size(); ++k) {
-      length_.push_back(length_.back() + System::positionDistance(states_[k], states_[k + 1]));
-    }
+  // [k]: the (x, y) length up to state k.
+  static std::vector<double> prefixLengths(const std::vector<State>& states) {
+    std::vector<double> length(1, 0.0);
+    for (std::size_t k = 0; k + 1 < states.size(); ++k) length.push_back(length.back() + System::positionDistance(states[k], states[k + 1]));
+    return length;
   }
 
   std::vector<Control> controls_;

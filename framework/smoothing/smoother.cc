@@ -23,9 +23,9 @@ namespace bboe {
 namespace {
 
 // Rounding to whole steps is repaired locally (step_rounding.h), up to kMaxRepairs rounds.
-// Where the rounded path collides (it leaves the input's path slightly where steps straddle a
-// control change), the limits near the collision are lowered by kCollisionFactor, up to
-// kMaxCollisionRepairs times. Should neither succeed, all limits are lowered by the next
+// Where the rounded path collides (it samples the input's motion at other instants than the
+// input's own checked steps, and second-order paths drift open-loop), the limits near the
+// collision are lowered by kCollisionFactor, up to kMaxCollisionRepairs times. Should neither succeed, all limits are lowered by the next
 // global margin.
 // A step that takes a node's velocity jump also takes some of the acceleration beside it, so
 // jump nodes start at this share of the limits (0.5, 0.7 and 1.0 measured on hard, very_hard,

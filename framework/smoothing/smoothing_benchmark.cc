@@ -11,6 +11,7 @@
 #include "systems/system_registry.h"
 
 #include "framework/scenario/scenario.h"
+#include "framework/smoothing/input_path.h"
 #include "framework/smoothing/jerk_refinement.h"
 #include "framework/smoothing/smoother.h"
 #include "framework/smoothing/speed_profile.h"
@@ -23,29 +24,17 @@ SpeedProblem randomPath(int steps) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> rate(-0.5, 0.5);
   std::uniform_int_distribution<int> hold(5, 20);
-  std::vector<std::vector<double>> controls;
-  while (static_cast<int>(controls.size()) < steps) {
-    const std::vector<double> u = {rate(rng), rate(rng)};
-    controls.insert(controls.end(), static_cast<std::size_t>(hold(rng)), u);
+  InputPath path;
+  path.dt = 0.1;
+  while (static_cast<int>(path.controls.size()) < steps) {
+    Control u(2);
+    u << rate(rng), rate(rng);
+    path.controls.insert(path.controls.end(), static_cast<std::size_t>(hold(rng)), u);
   }
-  controls.resize(static_cast<std::size_t>(steps));
-  SpeedProblem p;
-  p.dt = 0.1;
-  p.max_acceleration = {0.25, 0.25};
-  const std::vector<double> rest = {0.0, 0.0};
-  for (int j = 0; j <= steps; ++j) {
-    p.tau.push_back(j * 0.1);
-    p.rate_in.push_back(j == 0 ? rest : controls[j - 1]);
-    p.rate_out.push_back(j == steps ? rest : controls[j]);
-    double speed = 20.0;
-    for (const auto* r : {&p.rate_in.back(), &p.rate_out.back()}) {
-      for (double v : *r) {
-        if (v != 0.0) speed = std::min(speed, 0.5 / std::abs(v));
-      }
-    }
-    p.max_speed.push_back(speed);
-  }
-  return p;
+  path.controls.resize(static_cast<std::size_t>(steps));
+  VelocityLayout layout;
+  layout.channels = {{"v", 0, -0.5, 0.5, 0.25}, {"w", 1, -0.5, 0.5, 0.25}};
+  return speedProblemFor(path, layout);
 }
 
 void BM_TimeOptimalProfile(benchmark::State& state) {

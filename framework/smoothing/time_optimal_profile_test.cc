@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "framework/smoothing/input_path.h"
 #include "framework/smoothing/jerk_refinement.h"
 #include "framework/smoothing/speed_profile.h"
 
@@ -16,27 +18,28 @@ namespace {
 
 constexpr double kDt = 0.1;
 
+// Velocity channels 0, 1, ... with bounds [-bound, bound] and the given acceleration limits.
+VelocityLayout layoutOf(bool in_state, double bound, const std::vector<double>& max_acceleration) {
+  VelocityLayout layout;
+  layout.in_state = in_state;
+  for (std::size_t c = 0; c < max_acceleration.size(); ++c) {
+    layout.channels.push_back({"c" + std::to_string(c), static_cast<int>(c), -bound, bound, max_acceleration[c]});
+  }
+  return layout;
+}
+
+Eigen::VectorXd vectorOf(const std::vector<double>& values) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
 // A first-order path: per input step, the channels' velocities (the controls), at rest
 // before and after; velocity bounds [-bound, bound] on every channel.
 SpeedProblem firstOrderProblem(const std::vector<std::vector<double>>& steps, double bound,
                                const std::vector<double>& max_acceleration) {
-  SpeedProblem p;
-  p.dt = kDt;
-  p.max_acceleration = max_acceleration;
-  const std::vector<double> rest(max_acceleration.size(), 0.0);
-  for (std::size_t j = 0; j <= steps.size(); ++j) {
-    p.tau.push_back(static_cast<double>(j) * kDt);
-    p.rate_in.push_back(j == 0 ? rest : steps[j - 1]);
-    p.rate_out.push_back(j == steps.size() ? rest : steps[j]);
-    double speed = 20.0;
-    for (const auto* rate : {&p.rate_in.back(), &p.rate_out.back()}) {
-      for (double r : *rate) {
-        if (r != 0.0) speed = std::min(speed, bound / std::abs(r));
-      }
-    }
-    p.max_speed.push_back(speed);
-  }
-  return p;
+  InputPath path;
+  path.dt = kDt;
+  for (const std::vector<double>& u : steps) path.controls.push_back(vectorOf(u));
+  return speedProblemFor(path, layoutOf(false, bound, max_acceleration));
 }
 
 // The fastest motion over `distance` from v0 back to v0 under |a| <= a_max, |v| <= v_max.
@@ -169,27 +172,18 @@ TEST(TimeOptimalProfile, MatchesABruteForceDynamicProgramOnSmallPaths) {
 TEST(TimeOptimalProfile, MatchesABruteForceDynamicProgramOnASecondOrderPath) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> accel(-0.25, 0.25);
-  SpeedProblem p;
-  p.dt = kDt;
-  p.max_acceleration = {0.25, 0.25};
+  // States of the velocities alone: (v, w) before the first step and after every step.
+  InputPath path;
+  path.dt = kDt;
   std::vector<double> v = {0.0, 0.0};
-  const int steps = 16;
-  std::vector<std::vector<double>> velocity = {v};
-  for (int k = 0; k < steps; ++k) {
+  path.states.push_back(vectorOf(v));
+  for (int k = 0; k < 16; ++k) {
     const double a0 = k < 8 ? 0.25 : accel(rng), a1 = accel(rng);
+    path.controls.push_back(vectorOf({a0, a1}));
     v = {std::clamp(v[0] + a0 * kDt, -0.5, 0.5), std::clamp(v[1] + a1 * kDt, -0.5, 0.5)};
-    velocity.push_back(v);
+    path.states.push_back(vectorOf(v));
   }
-  for (int j = 0; j <= steps; ++j) {
-    p.tau.push_back(j * kDt);
-    p.rate_in.push_back(j == 0 ? std::vector<double>{0, 0} : velocity[j]);
-    p.rate_out.push_back(j == steps ? std::vector<double>{0, 0} : velocity[j]);
-    double speed = 20.0;
-    for (double r : velocity[j]) {
-      if (r != 0.0) speed = std::min(speed, 0.5 / std::abs(r));
-    }
-    p.max_speed.push_back(speed);
-  }
+  const SpeedProblem p = speedProblemFor(path, layoutOf(true, 0.5, {0.25, 0.25}));
   const double passes = timeOptimalProfile(p).travel_time;
   const double reference = bruteForceTime(p, 0.5, 1500);
   EXPECT_LE(passes, reference * (1.0 + 1e-9));

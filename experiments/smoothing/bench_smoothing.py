@@ -22,6 +22,7 @@ import path_lower_bound  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 INPUTS = ROOT / "experiments" / "smoothing" / "inputs"
 SCENARIOS = ROOT / "experiments" / "scenarios"
+SHIPPED = ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"]
 TIME_LINE = re.compile(r"time: scaling (\S+) s, refinement (\S+) s, smoothing (\S+) s, shortcuts (\S+) s")
 
 
@@ -51,9 +52,9 @@ def main():
     parser.add_argument("--shortcut-time", default="0.05")
     parser.add_argument("--out")
     args = parser.parse_args()
-    scenarios = sorted({p.name.rsplit("_seed", 1)[0] for p in INPUTS.glob("*.json")},
-                       key=lambda s: ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"].index(s)
-                       if s in ["easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"] else 99)
+    # The shipped scenarios in their order of difficulty, then any other inputs by name.
+    names = {p.name.rsplit("_seed", 1)[0] for p in INPUTS.glob("*.json")}
+    scenarios = [s for s in SHIPPED if s in names] + sorted(names - set(SHIPPED))
     lines = ["| scenario | paths | smoothed | smoothing ms | scaling + refinement ms | scaling ms | refinement ms | "
              "refined | jerk cut | travel time s: input | time-optimal | result | with shortcuts: smoothed | "
              "shortcut ms | length m: input | after shortcuts | cut | lower bound | unchanged |",

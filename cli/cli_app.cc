@@ -58,7 +58,7 @@ CLI::Validator wholeNumberAtLeast(std::uint64_t minimum) {
 
 int runCli(int argc, char** argv) {
   CliContext ctx;
-  ctx.systems = &builtinSystems();
+  ctx.systems = &systemRegistry();
 
   CLI::App app{"BBoE: kinodynamic motion planning with bundles of edges"};
   app.require_subcommand(1);

@@ -10,7 +10,7 @@
 #include "cli/planner_arguments.h"
 #include "framework/bundle/bundle_identity_check.h"
 #include "framework/core/input_error.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "framework/validation/validator.h"
 
@@ -49,7 +49,7 @@ std::vector<std::string> paramsFor(const std::string& planner, const std::vector
 }
 
 std::unique_ptr<Planner> makeConfigured(const std::string& name, const BenchArguments& args) {
-  std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(name);
   applyParamAssignments(*planner, paramsFor(name, args.params));
   return planner;
 }

@@ -1,7 +1,7 @@
 #include <fmt/core.h>
 
 #include "cli/cli_context.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "strategies/search/tree_search.h"
 #include "strategies/selection/edge_selection.h"
 #include "systems/system_registry.h"
@@ -18,11 +18,11 @@ void addListCommand(CLI::App& app, CliContext& ctx) {
       fmt::print("  {:<22} {}{}\n", e.name, e.summary, aliases.empty() ? "" : " (dynobench: " + aliases + ")");
     }
     fmt::print("\nedge-selection strategies:\n");
-    for (const EdgeSelectionEntry& e : edgeSelections()) fmt::print("  {:<22} {}\n", e.name, e.summary);
+    for (const EdgeSelectionEntry& e : edgeSelectionRegistry().entries()) fmt::print("  {:<22} {}\n", e.name, e.summary);
     fmt::print("\ntree directionalities:\n");
-    for (const DirectionalityEntry& e : directionalities()) fmt::print("  {:<22} {}\n", e.name, e.summary);
+    for (const DirectionalityEntry& e : directionalityRegistry().entries()) fmt::print("  {:<22} {}\n", e.name, e.summary);
     fmt::print("\nplanners:\n");
-    for (const PlannerEntry& e : builtinPlanners().planners()) {
+    for (const PlannerEntry& e : plannerRegistry().entries()) {
       fmt::print("  {:<22} {}\n", e.name, e.summary);
       const std::unique_ptr<Planner> planner = e.make();
       for (const ParamSpec& p : planner->params().specs())

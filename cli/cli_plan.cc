@@ -6,7 +6,7 @@
 #include "cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/scenario_drawing.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "framework/validation/validator.h"
 
@@ -49,7 +49,7 @@ void drawPath(SvgDrawing& drawing, const Scenario& scenario, const Solution& sol
 
 int runPlan(const PlanArguments& args, const CliContext& ctx) {
   const Scenario scenario = loadScenario(args.scenario, *ctx.systems);
-  std::unique_ptr<Planner> planner = builtinPlanners().make(args.planner);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(args.planner);
   applyParamAssignments(*planner, args.params);
   std::optional<EdgeBundle> bundle;
   PlanningProblem problem;

@@ -1,6 +1,7 @@
 #include "experiments/manifest.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,7 +10,7 @@
 #include "framework/bundle/checksum.h"
 #include "framework/core/input_error.h"
 #include "framework/core/text_file.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/yaml_field.h"
 
@@ -162,7 +163,7 @@ std::vector<ParamAxis> paramAxes(const Node& params) {
 }
 
 PlannerConfig makeConfig(const std::string& planner, const std::vector<ParamAxis>& axes, const std::vector<std::size_t>& pick) {
-  const std::unique_ptr<Planner> instance = builtinPlanners().make(planner);
+  const std::unique_ptr<Planner> instance = plannerRegistry().make(planner);
   PlannerConfig config{planner, nlohmann::json::object(), planner};
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const Node& value = axes[a].values[pick[a]];
@@ -186,10 +187,8 @@ void addPlannerGrid(const Node& entry, std::vector<PlannerConfig>& out) {
   expectOnlyKeys(entry, {"name", "params"});
   const Node name_node = required(entry, "name");
   const std::string name = name_node.field().text();
-  if (!builtinPlanners().find(name)) {
-    std::string known;
-    for (const PlannerEntry& e : builtinPlanners().planners()) known += (known.empty() ? "" : ", ") + e.name;
-    name_node.fail(fmt::format("unknown planner '{}' (known: {})", name, known));
+  if (!plannerRegistry().find(name)) {
+    name_node.fail(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(plannerRegistry().names(), ", ")));
   }
   const std::vector<ParamAxis> axes = paramAxes(entry.child("params"));
   // Odometer over the axes: the last parameter varies fastest.
@@ -245,7 +244,7 @@ std::optional<SmoothingOptions> parseSmoothing(const Node& node) {
 }  // namespace
 
 std::unique_ptr<Planner> makePlanner(const PlannerConfig& config, const std::string& source) {
-  std::unique_ptr<Planner> planner = builtinPlanners().make(config.planner);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(config.planner);
   for (const auto& [key, value] : config.params.items()) planner->params().set(key, value, source);
   return planner;
 }

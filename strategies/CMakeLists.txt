@@ -1,12 +1,10 @@
 # Edge-selection strategies, extenders, the two tree directionalities and the named planners.
+# Every source of selection/ but its tests is a strategy (or the registry): the folder is globbed
+# so that a new strategy is its file and its registration line only.
+file(GLOB selection_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/selection/*.cc)
+list(FILTER selection_sources EXCLUDE REGEX "_test\\.cc$")
 add_library(bboe_strategies STATIC
-  selection/edge_selection_registry.cc
-  selection/biased_skip_n.cc
-  selection/random_edges.cc
-  selection/best_of_k.cc
-  selection/full_boe.cc
-  selection/random_single.cc
-  selection/rank_table_skip_n.cc
+  ${selection_sources}
   search/search_tree.cc
   search/tree_search.cc
   search/unidirectional_search.cc
@@ -33,6 +31,10 @@ endif()
 bboe_add_gtest(bboe_edge_selection_test
   SOURCES selection/edge_selection_test.cc
   LIBS bboe_strategies)
+
+bboe_add_gtest(bboe_registries_test
+  SOURCES registries_test.cc
+  LIBS bboe_strategies bboe_validation)
 
 bboe_add_gtest(bboe_planners_test
   SOURCES planners_test.cc

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
-#include <set>
+#include <stdexcept>
 
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
@@ -20,7 +20,10 @@ constexpr std::size_t kRankTableRanks = 64;
 using RankTables = std::array<std::shared_ptr<const RankTable>, 2>;  // forward, backward
 
 SelectionOptions selectionOptionsOf(const BundleExtenderOptions& o) {
-  return {.skip_n = o.skip_n, .ranks_m = o.ranks_m, .best_of_k = o.best_of_k};
+  SelectionOptions selection;
+  for (const auto& [name, value] : o.strategy_integers) selection.values[name] = value;
+  for (const auto& [name, value] : o.strategy_reals) selection.values[name] = value;
+  return selection;
 }
 
 // The rank tables that the roles' strategies read, found or built for the bundle; none when
@@ -203,28 +206,35 @@ class BundleExtenderFactory final : public ExtenderFactory {
  public:
   explicit BundleExtenderFactory(BundleRoles roles) : roles_(std::move(roles)) {}
 
-  // Only what the roles read: k_bias where the exploit draw has two outcomes, N, M and K where a
-  // role's strategy reads them; skip_tried and theta always (checkParams refuses a theta set
-  // for a system without non-pose components).
+  // Only what the roles read: k_bias where the exploit draw has two outcomes, and the
+  // parameters the roles' strategies declare (N, M, K, ...); skip_tried and theta always
+  // (checkParams refuses a theta set for a system without non-pose components).
   void declareParams(ParamSet& params) override {
-    std::set<std::string> reads;
-    for (const std::string* role : {&roles_.explore, &roles_.exploit, &roles_.exploit_alternative, &roles_.random, &roles_.reverse}) {
-      if (!role->empty()) for (const std::string& name : edgeSelection(*role).reads) reads.insert(name);
-    }
     if (roles_.exploit != roles_.exploit_alternative) {
       params.declare("k_bias", &options_.k_bias, 0.0, 1.0, "probability of beta_biased over beta_random when exploiting");
     }
-    if (reads.count("N")) {
-      params.declare("N", &options_.skip_n, 1, 1000000, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N");
-    }
-    if (reads.count("M")) {
-      params.declare("M", &options_.ranks_m, 0, 1000000,
-                     "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M");
+    std::vector<StrategyParam> declared;
+    for (const std::string* role : {&roles_.explore, &roles_.exploit, &roles_.exploit_alternative, &roles_.random, &roles_.reverse}) {
+      if (role->empty()) continue;
+      for (const StrategyParam& p : edgeSelection(*role).params) {
+        const auto same_name = std::find_if(declared.begin(), declared.end(), [&](const StrategyParam& d) { return d.name == p.name; });
+        if (same_name != declared.end()) {
+          if (!(*same_name == p)) throw std::logic_error("strategies of one planner declare parameter " + p.name + " differently");
+          continue;
+        }
+        declared.push_back(p);
+        if (p.integer) {
+          int& field = options_.strategy_integers[p.name] = static_cast<int>(p.default_value);
+          params.declare(p.name, &field, static_cast<int>(p.min), static_cast<int>(p.max), p.doc);
+        } else {
+          double& field = options_.strategy_reals[p.name] = p.default_value;
+          params.declare(p.name, &field, p.min, p.max, p.doc);
+        }
+      }
     }
     params.declare("skip_tried", &options_.skip_tried,
                    "rank only edges not yet tried from the node (every try marked, successes too), as the authors' code does");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
-    if (reads.count("K")) params.declare("K", &options_.best_of_k, 1, 1000000, "edges evaluated by best_of_k");
   }
 
   void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }

@@ -2,6 +2,7 @@
 // Expansion with a bundle of edges (paper Alg. 2 and 3): the near edges of the node, ranked by
 // how close they end to the target, handed to the edge-selection strategy of the role.
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -21,9 +22,9 @@ struct BundleRoles {
 
 struct BundleExtenderOptions {
   double k_bias = 0.85;
-  int skip_n = 500;
-  int ranks_m = 0;  // 0: M = |near| / N (the paper's rule)
-  int best_of_k = 100;
+  // The roles' strategies' own parameters (StrategyParam), by name: N, M, K, a plug-in's.
+  std::map<std::string, int> strategy_integers;
+  std::map<std::string, double> strategy_reals;
   double theta = 0.1;  // beta_near radius over the non-pose coordinates
   bool skip_tried = false;  // exclude edges already tried from the node
 };

@@ -20,7 +20,7 @@ struct ExtensionLog {
 
 // Expands the start node of `easy` 200 times toward random targets with a 60-edge bundle.
 ExtensionLog expandOneNodeRepeatedly(const std::string& skip_tried, const std::string& system_scenario) {
-  const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + system_scenario + ".yaml", builtinSystems());
+  const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + system_scenario + ".yaml", systemRegistry());
   const EdgeBundle bundle = generateBundle(*scenario.system, {60, 3});
   std::unique_ptr<ExtenderFactory> factory = makeBundleExtenderFactory(
       {.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "random_single"});

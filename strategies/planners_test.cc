@@ -7,7 +7,7 @@
 #include "framework/bundle/default_bundle.h"
 #include "framework/core/input_error.h"
 #include "framework/core/random.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "framework/validation/validator.h"
 #include "strategies/bundle_extender.h"
@@ -17,12 +17,12 @@ namespace bboe {
 namespace {
 
 const Scenario& easy() {
-  static const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/easy.yaml", builtinSystems());
+  static const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/easy.yaml", systemRegistry());
   return scenario;
 }
 
 PlanResult plan(const std::string& name, std::uint64_t seed, const Termination& termination) {
-  std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(name);
   PlanningProblem problem;
   problem.scenario = &easy();
   problem.seed = seed;
@@ -72,12 +72,12 @@ INSTANTIATE_TEST_SUITE_P(OmplPeers, SolvesEasy,
 // default bundle, which is that set), and every solution validates.
 TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
   static const Scenario world =
-      loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", builtinSystems());
+      loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/tiers/easy_15795.yaml", systemRegistry());
   const ActionGrid& grid = world.system->actionGrid();
   ASSERT_EQ(actionCount(grid), 190u);
   for (const std::string name : {"bboe", "bboe_official", "gbrrt", "rrt", "boe", "boe_official", "gbrrt_eb", "rrt_eb", "sst", "sst_eb", "db_rrt"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+      std::unique_ptr<Planner> planner = plannerRegistry().make(name);
       PlanningProblem problem;
       problem.scenario = &world;
       problem.seed = seed;
@@ -98,10 +98,10 @@ TEST(OfficialUnicycle, PlannersUseOnlyTheActionSetAndValidate) {
 // edges drawn are near the node's (v, w), so the drawn start velocities come from the bundle too.
 TEST(BundleDrawnMonteCarlo, EverySegmentIsABundleEdgesControlAndDuration) {
   for (const std::string scenario_file : {"easy.yaml", "unicycle.yaml"}) {
-    const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + scenario_file, builtinSystems());
+    const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + scenario_file, systemRegistry());
     const EdgeBundle& bundle = defaultBundle(*scenario.system);
     for (const std::string name : {"rrt_eb", "gbrrt_eb", "sst_eb"}) {
-      std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+      std::unique_ptr<Planner> planner = plannerRegistry().make(name);
       PlanningProblem problem;
       problem.scenario = &scenario;
       problem.seed = 4;
@@ -124,10 +124,10 @@ TEST(BundleDrawnMonteCarlo, EverySegmentIsABundleEdgesControlAndDuration) {
 // bboe_official's reverse tree keeps the closest of M random edges instead of ranking them, and
 // its forward tree marks every tried edge; bboe ranks in both trees.
 TEST(BboeOfficial, ReverseTreeDrawsInsteadOfRankingAndTriedEdgesAreMarked) {
-  std::unique_ptr<Planner> official = builtinPlanners().make("bboe_official");
+  std::unique_ptr<Planner> official = plannerRegistry().make("bboe_official");
   EXPECT_EQ(official->params().values()["skip_tried"], true);
   EXPECT_EQ(official->params().values()["pop_once"], true);
-  EXPECT_EQ(builtinPlanners().make("bboe")->params().values()["skip_tried"], false);
+  EXPECT_EQ(plannerRegistry().make("bboe")->params().values()["skip_tried"], false);
   std::uint64_t official_reverse_ranked = 0, official_forward_ranked = 0, bboe_reverse_ranked = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const PlanResult o = plan("bboe_official", seed, Termination(600.0, kIterationBudget));
@@ -148,7 +148,7 @@ TEST(DbRrt, MinSpacingThinsTheTree) {
   double spaced = 0.0, dense = 0.0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     for (const bool with_spacing : {true, false}) {
-      std::unique_ptr<Planner> planner = builtinPlanners().make("db_rrt");
+      std::unique_ptr<Planner> planner = plannerRegistry().make("db_rrt");
       planner->params().set("min_spacing", with_spacing ? "0.5" : "0");
       PlanningProblem problem;
       problem.scenario = &easy();
@@ -173,7 +173,7 @@ TEST(BoeOfficial, BestFirstSolvesEasyWithShorterPathsThanRrt) {
     problem.scenario = &easy();
     problem.seed = seed;
     problem.bundle = &bundle;
-    const PlanResult b = builtinPlanners().make("boe_official")->solve(problem, Termination(600.0, kIterationBudget));
+    const PlanResult b = plannerRegistry().make("boe_official")->solve(problem, Termination(600.0, kIterationBudget));
     ASSERT_TRUE(b.solution.solved) << "seed " << seed;
     EXPECT_TRUE(validateSolution(easy(), b.solution).valid) << "seed " << seed;
     best_first += b.solution.cost;
@@ -230,7 +230,7 @@ namespace bboe {
 namespace {
 
 std::set<std::string> declared(const std::string& planner) {
-  const std::unique_ptr<Planner> instance = builtinPlanners().make(planner);
+  const std::unique_ptr<Planner> instance = plannerRegistry().make(planner);
   std::set<std::string> names;
   for (const ParamSpec& spec : instance->params().specs()) names.insert(spec.name);
   return names;
@@ -249,15 +249,15 @@ TEST(PlannerParams, EachPlannerDeclaresOnlyWhatItReads) {
   EXPECT_FALSE(no_strategy.count("k_bias") || no_strategy.count("N"));
   EXPECT_TRUE(declared("db_rrt").count("N"));
   EXPECT_FALSE(declared("rrt").count("theta"));
-  EXPECT_THROW(builtinPlanners().make("boe")->params().set("k_bias", std::string("0.5")), InputError);
+  EXPECT_THROW(plannerRegistry().make("boe")->params().set("k_bias", std::string("0.5")), InputError);
 }
 
 // Whether theta matters depends on the system: refused at plan time on an all-pose system.
 TEST(PlannerParams, ThetaSetForAnAllPoseSystemIsRefusedAtPlanTime) {
-  const auto diff_drive = builtinSystems().makeDefault("diff_drive");
-  const auto unicycle = builtinSystems().makeDefault("unicycle");
+  const auto diff_drive = systemRegistry().makeDefault("diff_drive");
+  const auto unicycle = systemRegistry().makeDefault("unicycle");
   for (const char* name : {"bboe", "gbrrt_eb", "bboe+connect"}) {
-    std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+    std::unique_ptr<Planner> planner = plannerRegistry().make(name);
     EXPECT_NO_THROW(planner->checkParams(*diff_drive)) << name;  // the default is no user setting
     planner->params().set("theta", std::string("0.2"), "m.yaml");
     try {

@@ -1,6 +1,6 @@
 // Every built-in planner: a tree directionality plus the extender (and its strategies) it uses.
 // A new planner is one line here.
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
 #include "strategies/search/best_first_search.h"
@@ -84,8 +84,8 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
   }
 }
 
-const PlannerRegistry& builtinPlanners() {
-  static const PlannerRegistry registry = [] {
+PlannerRegistry& plannerRegistry() {
+  static PlannerRegistry registry = [] {
     PlannerRegistry r;
     registerBuiltinPlanners(r);
     return r;

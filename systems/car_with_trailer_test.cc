@@ -19,7 +19,7 @@ using testing::makeState;
 
 class CarWithTrailerTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("car_with_trailer");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("car_with_trailer");
   const CarWithTrailer& car_ = dynamic_cast<const CarWithTrailer&>(*system_);
 };
 

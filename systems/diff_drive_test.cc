@@ -19,7 +19,7 @@ using testing::makeState;
 
 class DiffDriveTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("diff_drive");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("diff_drive");
 };
 
 TEST_F(DiffDriveTest, DefaultModelMatchesDynobenchUnicycle1) {
@@ -68,7 +68,7 @@ TEST_F(DiffDriveTest, FootprintIsTheBoxCentredOnThePose) {
 
 class OfficialUnicycleTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("official_unicycle");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("official_unicycle");
 };
 
 TEST_F(OfficialUnicycleTest, ModelIsTheOfficialBboeUnicycle) {
@@ -78,7 +78,7 @@ TEST_F(OfficialUnicycleTest, ModelIsTheOfficialBboeUnicycle) {
   EXPECT_EQ(system_->distanceWeights(), makeState({1.0, 1.0, 0.0}));  // (x, y) only
   EXPECT_EQ(system_->minEdgeSteps(), 10);
   EXPECT_EQ(system_->maxEdgeSteps(), 10);
-  EXPECT_NE(system_->parameterHash(), builtinSystems().makeDefault("diff_drive")->parameterHash());
+  EXPECT_NE(system_->parameterHash(), systemRegistry().makeDefault("diff_drive")->parameterHash());
 }
 
 TEST_F(OfficialUnicycleTest, FullTurnRateAtTopSpeedDrivesAnArcOfRadiusVOverW) {

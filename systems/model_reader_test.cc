@@ -30,7 +30,7 @@ TEST_P(BadModelTest, ThrowsInputErrorNamingTheKey) {
   const BadModel& bad = GetParam();
   const std::string path = testing::writeModelFile("bad_model.yaml", bad.yaml);
   try {
-    builtinSystems().makeFromModelFile(bad.system, path);
+    systemRegistry().makeFromModelFile(bad.system, path);
     FAIL() << "accepted " << bad.yaml;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -88,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
 class MissingKeyTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
-  const SystemEntry& entry = *builtinSystems().find(GetParam());
+  const SystemEntry& entry = *systemRegistry().find(GetParam());
   // Kept so dynobench's car1_v0.yaml loads as is; it only feeds dynobench's time heuristic.
   const std::set<std::string> unused = {"max_angular_vel"};
   const std::set<std::string> optional = {"action_grid", "bundle_edges", "integrator"};
@@ -107,7 +107,7 @@ TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest, ::testing::ValuesIn(builtinSystems().names()));
+INSTANTIATE_TEST_SUITE_P(AllSystems, MissingKeyTest, ::testing::ValuesIn(systemRegistry().names()));
 
 TEST(ModelReaderTest, RefusesANonMapModel) {
   EXPECT_THROW(ModelReader(YAML::Load("[1, 2]"), "list.yaml"), InputError);

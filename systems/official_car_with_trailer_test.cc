@@ -18,7 +18,7 @@ using testing::makeState;
 
 class OfficialCarWithTrailerTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("official_car_with_trailer");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("official_car_with_trailer");
 };
 
 TEST_F(OfficialCarWithTrailerTest, ModelIsTheOfficialCar) {

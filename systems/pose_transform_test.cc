@@ -41,7 +41,7 @@ Sample randomSample(const System& system, std::mt19937& rng) {
 
 class PoseTransformTest : public ::testing::TestWithParam<std::string> {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault(GetParam());
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault(GetParam());
   const Pose2 poses_[4] = {{0.0, 0.0, 0.0}, {3.0, -1.5, 0.9}, {-7.25, 2.0, -2.8}, {0.5, 12.0, 3.1}};
 };
 
@@ -86,7 +86,7 @@ TEST_P(PoseTransformTest, NonPoseCoordinatesAreInvariant) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, PoseTransformTest, ::testing::ValuesIn(builtinSystems().names()));
+INSTANTIATE_TEST_SUITE_P(AllSystems, PoseTransformTest, ::testing::ValuesIn(systemRegistry().names()));
 
 }  // namespace
 }  // namespace bboe

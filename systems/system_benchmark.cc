@@ -9,7 +9,7 @@ namespace bboe {
 namespace {
 
 void BM_Step(benchmark::State& bench, const std::string& name) {
-  const auto system = builtinSystems().makeDefault(name);
+  const auto system = systemRegistry().makeDefault(name);
   // A mid-range state and control: nothing degenerate (zero speed) for the compiler to exploit.
   State x = State::Constant(system->stateDim(), 0.1);
   const Control u = (system->controlBounds().lower + system->controlBounds().upper) / 2 +

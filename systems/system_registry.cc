@@ -52,7 +52,10 @@ YAML::Node loadModelOverDefaults(const SystemEntry& entry, const std::string& mo
 }  // namespace
 
 void SystemRegistry::add(SystemEntry entry) {
-  if (find(entry.name) != nullptr) throw std::logic_error("system registered twice: " + entry.name);
+  if (entry.name.empty()) throw std::invalid_argument("a system needs a name");
+  if (find(entry.name) != nullptr) throw std::invalid_argument("system registered twice: " + entry.name);
+  for (const std::string& type : entry.dynobench_types)
+    if (find(type) != nullptr) throw std::invalid_argument("dynobench type registered twice: " + type);
   entries_.push_back(std::move(entry));
 }
 
@@ -108,12 +111,12 @@ void registerBuiltinSystems(SystemRegistry& registry) {
   registry.add(treadedVehicleEntry());
 }
 
-const SystemRegistry& builtinSystems() {
+SystemRegistry& systemRegistry() {
   // A registry holds a mutex and cannot be moved, so it registers in its own constructor.
   struct BuiltinRegistry : SystemRegistry {
     BuiltinRegistry() { registerBuiltinSystems(*this); }
   };
-  static const BuiltinRegistry registry;
+  static BuiltinRegistry registry;
   return registry;
 }
 

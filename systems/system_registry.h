@@ -1,7 +1,9 @@
 #pragma once
-// Systems by name. Registration is explicit (registerBuiltinSystems), never static
-// self-registration, which a static library's linker silently drops.
+// Systems by name. Registration is explicit (registerBuiltinSystems, or add() from a program or a
+// plug-in before it plans), never static self-registration, which a static library's linker
+// silently drops.
 
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -33,10 +35,11 @@ struct SystemEntry {
 
 class SystemRegistry {
  public:
+  // Throws std::invalid_argument for a name or dynobench type already registered.
   void add(SystemEntry entry);
   // By name or dynobench type; nullptr when unknown.
   const SystemEntry* find(const std::string& name_or_alias) const;
-  const std::vector<SystemEntry>& entries() const { return entries_; }
+  const std::deque<SystemEntry>& entries() const { return entries_; }
   std::vector<std::string> names() const;
 
   // The system with its embedded default model, or with a model file's values on top of it;
@@ -48,7 +51,7 @@ class SystemRegistry {
  private:
   const SystemEntry& require(const std::string& name_or_alias) const;
 
-  std::vector<SystemEntry> entries_;
+  std::deque<SystemEntry> entries_;  // a deque: references stay valid as systems are added
   mutable std::mutex defaults_mutex_;  // guards defaults_: planner threads may ask concurrently
   mutable std::map<std::string, std::shared_ptr<const System>> defaults_;
 };
@@ -57,6 +60,6 @@ class SystemRegistry {
 void registerBuiltinSystems(SystemRegistry& registry);
 
 // The process-wide registry with the built-ins registered (thread-safe initialisation).
-const SystemRegistry& builtinSystems();
+SystemRegistry& systemRegistry();
 
 }  // namespace bboe

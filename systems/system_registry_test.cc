@@ -14,7 +14,7 @@ namespace {
 using testing::writeModelFile;
 
 TEST(SystemRegistryTest, FindsSystemsByNameAndDynobenchAlias) {
-  const SystemRegistry& registry = builtinSystems();
+  const SystemRegistry& registry = systemRegistry();
   for (const auto& [alias, name] : {std::pair{"unicycle1_v0", "diff_drive"}, std::pair{"unicycle2_v0", "unicycle"},
                                     std::pair{"car1_v0", "car_with_trailer"}}) {
     ASSERT_NE(registry.find(alias), nullptr) << alias;
@@ -27,13 +27,13 @@ TEST(SystemRegistryTest, FindsSystemsByNameAndDynobenchAlias) {
 
 TEST(SystemRegistryTest, UnknownNamesAreInputErrors) {
   try {
-    builtinSystems().makeDefault("quadrotor");
+    systemRegistry().makeDefault("quadrotor");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "system");
     EXPECT_NE(std::string(e.what()).find("quadrotor"), std::string::npos);
   }
-  EXPECT_THROW(builtinSystems().makeFromModelFile("quadrotor", "unused.yaml"), InputError);
+  EXPECT_THROW(systemRegistry().makeFromModelFile("quadrotor", "unused.yaml"), InputError);
 }
 
 TEST(SystemRegistryTest, RegisteringANameTwiceIsRefused) {
@@ -43,8 +43,8 @@ TEST(SystemRegistryTest, RegisteringANameTwiceIsRefused) {
 }
 
 TEST(SystemRegistryTest, DefaultsAreBuiltOnceAndShared) {
-  EXPECT_EQ(builtinSystems().makeDefault("diff_drive"), builtinSystems().makeDefault("diff_drive"));
-  EXPECT_EQ(builtinSystems().makeDefault("unicycle1_v0"), builtinSystems().makeDefault("unicycle1_v0"));
+  EXPECT_EQ(systemRegistry().makeDefault("diff_drive"), systemRegistry().makeDefault("diff_drive"));
+  EXPECT_EQ(systemRegistry().makeDefault("unicycle1_v0"), systemRegistry().makeDefault("unicycle1_v0"));
 }
 
 // dynobench integrates its models with explicit Euler at dt (iDb-A*'s stored solutions replay
@@ -53,8 +53,8 @@ TEST(SystemRegistryTest, DefaultsAreBuiltOnceAndShared) {
 TEST(SystemRegistryTest, DynobenchTypesIntegrateAsDynobenchDoes) {
   for (const auto& [type, name] : {std::pair{"unicycle1_v0", "diff_drive"}, std::pair{"unicycle2_v0", "unicycle"},
                                    std::pair{"car1_v0", "car_with_trailer"}}) {
-    const auto ours = builtinSystems().makeDefault(name);
-    const auto theirs = builtinSystems().makeDefault(type);
+    const auto ours = systemRegistry().makeDefault(name);
+    const auto theirs = systemRegistry().makeDefault(type);
     EXPECT_EQ(ours->description().integrator, Integrator::kRk4);
     EXPECT_EQ(theirs->description().integrator, Integrator::kEuler);
     EXPECT_NE(ours->parameterHash(), theirs->parameterHash()) << type;
@@ -71,7 +71,7 @@ TEST(SystemRegistryTest, DynobenchTypesIntegrateAsDynobenchDoes) {
 
 TEST(SystemRegistryTest, ModelFileKeysOverrideTheDefaults) {
   const std::string path = writeModelFile("faster_diff_drive.yaml", "max_vel: 0.8\nedge_duration_steps: [2, 9]\n");
-  const auto system = builtinSystems().makeFromModelFile("diff_drive", path);
+  const auto system = systemRegistry().makeFromModelFile("diff_drive", path);
   EXPECT_DOUBLE_EQ(system->controlBounds().upper[0], 0.8);
   EXPECT_DOUBLE_EQ(system->controlBounds().lower[0], -0.5);
   EXPECT_EQ(system->minEdgeSteps(), 2);
@@ -84,26 +84,26 @@ TEST(SystemRegistryTest, DynobenchModelFilesLoadUnchanged) {
   for (const char* alias : {"unicycle1_v0", "unicycle2_v0", "car1_v0"}) {
     const std::string path = models + alias + ".yaml";
     ASSERT_TRUE(std::ifstream(path)) << path;
-    EXPECT_EQ(builtinSystems().makeFromModelFile(alias, path)->parameterHash(),
-              builtinSystems().makeDefault(alias)->parameterHash())
+    EXPECT_EQ(systemRegistry().makeFromModelFile(alias, path)->parameterHash(),
+              systemRegistry().makeDefault(alias)->parameterHash())
         << alias;
   }
 }
 
 TEST(SystemRegistryTest, AnyChangedParameterChangesTheHash) {
-  const std::uint64_t original = builtinSystems().makeDefault("car_with_trailer")->parameterHash();
+  const std::uint64_t original = systemRegistry().makeDefault("car_with_trailer")->parameterHash();
   for (const char* change : {"l: 0.3", "hitch_lengths: [0.6]", "diff_max_abs: 0.7", "size_trailer: [0.3, 0.3]",
                              "max_vel: 0.6", "dt: 0.05", "edge_duration_steps: [5, 31]",
                              "distance_weights: [1, 0.5, 0.4]"}) {
     const std::string path = writeModelFile("changed_car.yaml", std::string(change) + "\n");
-    EXPECT_NE(builtinSystems().makeFromModelFile("car_with_trailer", path)->parameterHash(), original) << change;
+    EXPECT_NE(systemRegistry().makeFromModelFile("car_with_trailer", path)->parameterHash(), original) << change;
   }
 }
 
 TEST(SystemRegistryTest, UnknownModelKeysAreRefused) {
   const std::string path = writeModelFile("typo.yaml", "max_velocity: 0.8\n");
   try {
-    builtinSystems().makeFromModelFile("diff_drive", path);
+    systemRegistry().makeFromModelFile("diff_drive", path);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -112,10 +112,10 @@ TEST(SystemRegistryTest, UnknownModelKeysAreRefused) {
 }
 
 TEST(SystemRegistryTest, UnreadableModelFilesAreInputErrors) {
-  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", "/nonexistent/model.yaml"), InputError);
-  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", writeModelFile("list.yaml", "- 1\n- 2\n")),
+  EXPECT_THROW(systemRegistry().makeFromModelFile("diff_drive", "/nonexistent/model.yaml"), InputError);
+  EXPECT_THROW(systemRegistry().makeFromModelFile("diff_drive", writeModelFile("list.yaml", "- 1\n- 2\n")),
                InputError);
-  EXPECT_THROW(builtinSystems().makeFromModelFile("diff_drive", writeModelFile("broken.yaml", "dt: [1,\n")),
+  EXPECT_THROW(systemRegistry().makeFromModelFile("diff_drive", writeModelFile("broken.yaml", "dt: [1,\n")),
                InputError);
 }
 

@@ -67,7 +67,7 @@ TEST(SystemTest, StepIsOneClassicRk4Step) {
 }
 
 TEST(SystemTest, StepWrapsAngleComponents) {
-  const auto system = builtinSystems().makeDefault("diff_drive");
+  const auto system = systemRegistry().makeDefault("diff_drive");
   const State next = system->step(makeState({0.0, 0.0, std::numbers::pi - 0.01}), makeControl({0.0, 0.5}));
   EXPECT_NEAR(next[2], -std::numbers::pi + 0.04, 1e-12);
 }
@@ -140,7 +140,7 @@ TEST(SystemTest, FootprintReusesTheCallersStorage) {
 
 TEST(SystemTest, ParameterHashIsStableAcrossInstances) {
   EXPECT_EQ(DecaySystem().parameterHash(), DecaySystem().parameterHash());
-  EXPECT_NE(DecaySystem().parameterHash(), builtinSystems().makeDefault("diff_drive")->parameterHash());
+  EXPECT_NE(DecaySystem().parameterHash(), systemRegistry().makeDefault("diff_drive")->parameterHash());
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ using testing::makeState;
 
 class TreadedVehicleTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("treaded_vehicle");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("treaded_vehicle");
 };
 
 TEST_F(TreadedVehicleTest, ModelIsTheOfficialTreadedVehicle) {

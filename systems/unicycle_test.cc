@@ -18,7 +18,7 @@ using testing::makeState;
 
 class UnicycleTest : public ::testing::Test {
  protected:
-  std::shared_ptr<const System> system_ = builtinSystems().makeDefault("unicycle");
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault("unicycle");
 };
 
 TEST_F(UnicycleTest, DefaultModelMatchesDynobenchUnicycle2) {

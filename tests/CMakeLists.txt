@@ -25,3 +25,9 @@ if(BBOE_BUILD_TESTS)
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900
                        ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
+
+# The layer order (README, "Layout"): no include, target link or needed symbol points up it.
+if(BBOE_BUILD_TESTS)
+  add_test(NAME Layers.NothingPointsUpTheOrder
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers_test.py ${PROJECT_BINARY_DIR})
+endif()

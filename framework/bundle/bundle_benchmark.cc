@@ -21,6 +21,11 @@ const std::string& systemName(const benchmark::State& state) {
   return testing::builtinSystemNames()[static_cast<std::size_t>(state.range(0))];
 }
 
+// One run per registered system, so a new system is benched without an edit here.
+void everySystem(benchmark::internal::Benchmark* b) {
+  for (std::size_t i = 0; i < testing::builtinSystemNames().size(); ++i) b->Arg(static_cast<std::int64_t>(i));
+}
+
 // One 10 000-edge bundle per system, generated once for all benchmarks.
 const EdgeBundle& bundleOf(const std::string& name) {
   static std::map<std::string, EdgeBundle> bundles;
@@ -44,7 +49,7 @@ void BM_Generate10k(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 10000);
   state.SetLabel(systemName(state));
 }
-BENCHMARK(BM_Generate10k)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Generate10k)->Apply(everySystem)->Unit(benchmark::kMillisecond);
 
 void BM_LoadDiffDrive(benchmark::State& state) {
   const auto system = testing::builtinSystem("diff_drive");
@@ -71,7 +76,7 @@ void BM_NearQuery(benchmark::State& state) {
   state.counters["near_edges"] = static_cast<double>(found) / static_cast<double>(state.iterations());
   state.SetLabel(systemName(state));
 }
-BENCHMARK(BM_NearQuery)->DenseRange(0, 2);
+BENCHMARK(BM_NearQuery)->Apply(everySystem);
 
 // rankNearEdges (near query + distances) then the best edge (lazy) or a full sort.
 template <bool kFullSort>
@@ -90,8 +95,8 @@ void BM_RankNear(benchmark::State& state) {
   state.counters["near_edges"] = static_cast<double>(ws.ranked.size());
   state.SetLabel(systemName(state));
 }
-BENCHMARK(BM_RankNear<false>)->Name("BM_RankNearBestLazy")->DenseRange(0, 2);
-BENCHMARK(BM_RankNear<true>)->Name("BM_RankNearFullSort")->DenseRange(0, 2);
+BENCHMARK(BM_RankNear<false>)->Name("BM_RankNearBestLazy")->Apply(everySystem);
+BENCHMARK(BM_RankNear<true>)->Name("BM_RankNearFullSort")->Apply(everySystem);
 
 // Distances to a target over all 10 000 diff_drive edges, with the ranking keys and rank 0
 // built in the same pass (BundleQuery::rankNearEdges).
@@ -225,7 +230,7 @@ void BM_ExtendInClutter(benchmark::State& state) {
   }
   state.SetLabel(systemName(state));
 }
-BENCHMARK(BM_ExtendInClutter)->DenseRange(0, 2);
+BENCHMARK(BM_ExtendInClutter)->Apply(everySystem);
 
 }  // namespace
 }  // namespace bboe

@@ -6,11 +6,11 @@
 namespace bboe::testing {
 
 const std::vector<std::string>& builtinSystemNames() {
-  static const std::vector<std::string> names = builtinSystems().names();
+  static const std::vector<std::string> names = systemRegistry().names();
   return names;
 }
 
-std::shared_ptr<const System> builtinSystem(const std::string& name) { return builtinSystems().makeDefault(name); }
+std::shared_ptr<const System> builtinSystem(const std::string& name) { return systemRegistry().makeDefault(name); }
 
 World clutteredWorld(int count, std::uint64_t seed) {
   SplitMix64 rng(seed);

@@ -62,7 +62,7 @@ TEST(SvgDrawing, SaveWritesTheWholeDrawing) {
 
 TEST(ScenarioDrawing, ShowsWorldRobotAtStartAndGoalAndGoalRegion) {
   const Scenario s = loadScenario(std::string(BBOE_SOURCE_DIR) + "/experiments/scenarios/car_with_trailer.yaml",
-                                  builtinSystems());
+                                  systemRegistry());
   const std::string svg = drawScenario(s).str();
   EXPECT_EQ(count(svg, "class=\"obstacle\""), static_cast<int>(s.world.obstacles().size()));
   EXPECT_EQ(count(svg, "class=\"footprint\""), 4);  // car and trailer, at start and at goal

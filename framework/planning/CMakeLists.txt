@@ -4,7 +4,6 @@ add_library(bboe_planning STATIC
   param_set.cc
   planner.cc
   planner_statistics.cc
-  planner_registry.cc
   state_kd_tree.cc
 )
 target_link_libraries(bboe_planning PUBLIC bboe_scenario bboe_solution bboe_systems nanoflann::nanoflann nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen)

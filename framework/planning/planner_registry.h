@@ -1,13 +1,12 @@
 #pragma once
-// Planners by name (edge-selection strategies and directionalities have their own lists in strategies/). Registration is explicit, from one
-// registerBuiltinPlanners() (as MoveIt's registerDefaultPlanners), never from static
-// initialisers, which a static library's linker silently drops.
+// Planners by name. The process's registry, with the built-ins, is plannerRegistry()
+// (strategies/registries.h); a program or a plug-in adds its own with add().
 
 #include <functional>
 #include <memory>
 #include <string>
-#include <vector>
 
+#include "framework/core/named_registry.h"
 #include "framework/planning/planner.h"
 
 namespace bboe {
@@ -18,20 +17,11 @@ struct PlannerEntry {
   std::function<std::unique_ptr<Planner>()> make;
 };
 
-class PlannerRegistry {
+class PlannerRegistry : public NamedRegistry<PlannerEntry> {
  public:
-  void add(PlannerEntry entry);
-  const PlannerEntry* find(const std::string& name) const;
+  PlannerRegistry() : NamedRegistry("planner") {}
   // Throws InputError("--planner", name, ...) listing the known names.
-  std::unique_ptr<Planner> make(const std::string& name) const;
-  const std::vector<PlannerEntry>& planners() const { return planners_; }
-
- private:
-  std::vector<PlannerEntry> planners_;
+  std::unique_ptr<Planner> make(const std::string& name) const { return require(name, "--planner").make(); }
 };
-
-// Every built-in planner; both are defined in strategies/register_builtins.cc.
-void registerBuiltinPlanners(PlannerRegistry& registry);
-const PlannerRegistry& builtinPlanners();
 
 }  // namespace bboe

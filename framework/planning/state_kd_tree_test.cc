@@ -26,7 +26,7 @@ State randomState(const System& system, std::mt19937_64& rng) {
 class StateKdTreeTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StateKdTreeTest, MatchesBruteForce) {
-  const auto system = builtinSystems().makeDefault(GetParam());
+  const auto system = systemRegistry().makeDefault(GetParam());
   std::mt19937_64 rng(7);
   StateKdTree tree(*system);
   std::vector<State> states;
@@ -53,7 +53,7 @@ TEST_P(StateKdTreeTest, MatchesBruteForce) {
 }
 
 TEST_P(StateKdTreeTest, FindsNeighbourAcrossTheYawWrap) {
-  const auto system = builtinSystems().makeDefault(GetParam());
+  const auto system = systemRegistry().makeDefault(GetParam());
   if (system->distanceWeights()[2] == 0.0) GTEST_SKIP() << GetParam() << ": yaw does not count in its distance (the official models)";
   StateKdTree tree(*system);
   State a = State::Zero(system->stateDim());
@@ -70,7 +70,7 @@ TEST_P(StateKdTreeTest, FindsNeighbourAcrossTheYawWrap) {
   EXPECT_EQ(hits, std::vector<int>{1});
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSystems, StateKdTreeTest, ::testing::ValuesIn(builtinSystems().names()));
+INSTANTIATE_TEST_SUITE_P(AllSystems, StateKdTreeTest, ::testing::ValuesIn(systemRegistry().names()));
 
 }  // namespace
 }  // namespace bboe

@@ -29,7 +29,7 @@ TEST(RandomScenario, EveryDifficultyIsWithinCoverageAndConnected) {
   for (const Difficulty& difficulty : difficulties()) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       SCOPED_TRACE(difficulty.name + " seed " + std::to_string(seed));
-      const Scenario s = generateRandomScenario(difficulty.name, seed, builtinSystems());
+      const Scenario s = generateRandomScenario(difficulty.name, seed, systemRegistry());
       EXPECT_EQ(s.system->name(), "diff_drive");
       expectSolvableBenchmarkWorld(s, difficulty.coverage);
     }
@@ -37,16 +37,16 @@ TEST(RandomScenario, EveryDifficultyIsWithinCoverageAndConnected) {
 }
 
 TEST(RandomScenario, TheSameSeedGivesTheSameScenario) {
-  const std::string a = scenarioToYaml(generateRandomScenario("hard", 7, builtinSystems()));
-  const std::string b = scenarioToYaml(generateRandomScenario("hard", 7, builtinSystems()));
+  const std::string a = scenarioToYaml(generateRandomScenario("hard", 7, systemRegistry()));
+  const std::string b = scenarioToYaml(generateRandomScenario("hard", 7, systemRegistry()));
   EXPECT_EQ(a, b);
-  EXPECT_NE(a, scenarioToYaml(generateRandomScenario("hard", 8, builtinSystems())));
+  EXPECT_NE(a, scenarioToYaml(generateRandomScenario("hard", 8, systemRegistry())));
 }
 
 TEST(RandomScenario, ParsesBackAfterWriting) {
-  const Scenario original = generateRandomScenario("very_hard", 11, builtinSystems());
+  const Scenario original = generateRandomScenario("very_hard", 11, systemRegistry());
   const std::string yaml = scenarioToYaml(original);
-  const Scenario copy = parseScenario(yaml, "random.yaml", builtinSystems());
+  const Scenario copy = parseScenario(yaml, "random.yaml", systemRegistry());
   EXPECT_EQ(copy.name, original.name);
   EXPECT_EQ(copy.world.obstacles().size(), original.world.obstacles().size());
   EXPECT_EQ(copy.start, original.start);
@@ -56,7 +56,7 @@ TEST(RandomScenario, ParsesBackAfterWriting) {
 TEST(RandomScenario, OtherSystemsStartStraightAndAtRest) {
   for (const std::string system : {"unicycle", "car_with_trailer"}) {
     SCOPED_TRACE(system);
-    const Scenario s = generateRandomScenario("medium", 5, builtinSystems(), system);
+    const Scenario s = generateRandomScenario("medium", 5, systemRegistry(), system);
     EXPECT_EQ(s.system->name(), system);
     expectSolvableBenchmarkWorld(s, difficultyByName("medium").coverage);
     for (int i = 3; i < s.start.size(); ++i) {
@@ -68,13 +68,13 @@ TEST(RandomScenario, OtherSystemsStartStraightAndAtRest) {
 
 TEST(RandomScenario, UnknownNamesAreInputErrors) {
   try {
-    generateRandomScenario("impossible", 1, builtinSystems());
+    generateRandomScenario("impossible", 1, systemRegistry());
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "difficulty");
   }
   try {
-    generateRandomScenario("easy", 1, builtinSystems(), "hovercraft");
+    generateRandomScenario("easy", 1, systemRegistry(), "hovercraft");
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "system");

@@ -33,7 +33,7 @@ bool startConnectedToGoal(const Scenario& s) {
 TEST(ShippedScenarios, DiffDriveBenchmarksMatchTheirDifficulty) {
   for (const Difficulty& difficulty : difficulties()) {
     SCOPED_TRACE(difficulty.name);
-    const Scenario s = loadScenario(shipped(difficulty.name), builtinSystems());
+    const Scenario s = loadScenario(shipped(difficulty.name), systemRegistry());
     EXPECT_EQ(s.name, difficulty.name);
     EXPECT_EQ(s.system->name(), "diff_drive");
     EXPECT_NEAR(coverage(s.world), difficulty.coverage, 0.03);
@@ -47,7 +47,7 @@ TEST(ShippedScenarios, DiffDriveBenchmarksMatchTheirDifficulty) {
 TEST(ShippedScenarios, UnicycleAndCarWithTrailerAreSolvableForTheirDisc) {
   for (const std::string name : {"unicycle", "car_with_trailer"}) {
     SCOPED_TRACE(name);
-    const Scenario s = loadScenario(shipped(name), builtinSystems());
+    const Scenario s = loadScenario(shipped(name), systemRegistry());
     EXPECT_EQ(s.system->name(), name);
     EXPECT_GT(coverage(s.world), 0.05);
     EXPECT_TRUE(startConnectedToGoal(s));
@@ -55,7 +55,7 @@ TEST(ShippedScenarios, UnicycleAndCarWithTrailerAreSolvableForTheirDisc) {
 }
 
 TEST(ShippedScenarios, UnicycleStartsAndEndsAtRest) {
-  const Scenario s = loadScenario(shipped("unicycle"), builtinSystems());
+  const Scenario s = loadScenario(shipped("unicycle"), systemRegistry());
   ASSERT_EQ(s.start.size(), 5);
   EXPECT_EQ(s.start.tail(2).norm(), 0.0);
   EXPECT_EQ(s.goal.goal.tail(2).norm(), 0.0);
@@ -67,7 +67,7 @@ TEST(Dynobench, EveryProblemFileParses) {
        std::filesystem::recursive_directory_iterator(kSource + "/tests/data/dynobench/envs")) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
-    const Scenario s = loadScenario(entry.path().string(), builtinSystems());
+    const Scenario s = loadScenario(entry.path().string(), systemRegistry());
     // The folder names dynobench's system: our model under that name, integrated as dynobench does.
     EXPECT_EQ(entry.path().parent_path().filename().string(), s.system->name());
     EXPECT_FALSE(s.world.obstacles().empty());
@@ -80,7 +80,7 @@ TEST(Dynobench, EveryProblemFileParses) {
 }
 
 TEST(Dynobench, BoxesBecomeRectangles) {
-  const Scenario s = loadScenario(kSource + "/tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml", builtinSystems());
+  const Scenario s = loadScenario(kSource + "/tests/data/dynobench/envs/unicycle1_v0/bugtrap_0.yaml", systemRegistry());
   ASSERT_EQ(s.world.obstacles().size(), 5u);
   const Aabb box = s.world.obstacles()[0].boundingBox();  // center [4.5, 3], size [0.2, 3.2]
   EXPECT_NEAR(box.min_x, 4.4, 1e-12);
@@ -117,8 +117,8 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
 TEST(ScenarioYaml, EveryShippedScenarioRoundTrips) {
   for (const std::string name : {"easy", "medium", "hard", "very_hard", "unicycle", "car_with_trailer"}) {
     SCOPED_TRACE(name);
-    const Scenario original = loadScenario(shipped(name), builtinSystems());
-    const Scenario copy = parseScenario(scenarioToYaml(original), "copy.yaml", builtinSystems());
+    const Scenario original = loadScenario(shipped(name), systemRegistry());
+    const Scenario copy = parseScenario(scenarioToYaml(original), "copy.yaml", systemRegistry());
     expectSameScenario(original, copy);
   }
 }
@@ -136,12 +136,12 @@ robots:
     goal: [9, 2, -3]
 goal_tolerance: {position: 0.25, yaw: 0.3}
 )";
-  const Scenario original = parseScenario(text, "tolerant.yaml", builtinSystems());
+  const Scenario original = parseScenario(text, "tolerant.yaml", systemRegistry());
   EXPECT_EQ(original.goal.position_tolerance, 0.25);
   EXPECT_EQ(original.goal.yaw_tolerance, 0.3);
   const std::string yaml = scenarioToYaml(original);
   EXPECT_NE(yaml.find("polygon"), std::string::npos);
-  expectSameScenario(original, parseScenario(yaml, "copy.yaml", builtinSystems()));
+  expectSameScenario(original, parseScenario(yaml, "copy.yaml", systemRegistry()));
 }
 
 TEST(GoalRegion, PositionToleranceAndOptionalYaw) {
@@ -188,7 +188,7 @@ struct BadInput {
 };
 
 TEST(ScenarioParse, TheValidBaseParses) {
-  const Scenario s = parseScenario(kValid, "valid.yaml", builtinSystems());
+  const Scenario s = parseScenario(kValid, "valid.yaml", systemRegistry());
   EXPECT_EQ(s.world.obstacles().size(), 1u);
 }
 
@@ -196,14 +196,14 @@ TEST(ScenarioParse, TheValidBaseParses) {
 TEST(ScenarioParse, CirclesAndBuffersBecomeConservativePolygonsAndBounds) {
   const std::string text = replaced("    - {type: box, center: [5, 5], size: [1, 1]}",
                                     "    - {type: circle, center: [5, 5], radius: 1}\n    - {type: box, center: [2, 8], size: [1, 1]}");
-  const Scenario plain = parseScenario(text, "circle.yaml", builtinSystems());
+  const Scenario plain = parseScenario(text, "circle.yaml", systemRegistry());
   ASSERT_EQ(plain.world.obstacles().size(), 2u);
   for (const Point2& p : plain.world.obstacles()[0].vertices) EXPECT_GE(std::hypot(p.x - 5.0, p.y - 5.0), 1.0);
   const std::string circle_only = replaced("    - {type: box, center: [5, 5], size: [1, 1]}", "    - {type: circle, center: [5, 5], radius: 1}");
   const std::string with_buffers = circle_only.substr(0, circle_only.find("  obstacles:")) +
                                    "  obstacle_buffer: 0.5\n  boundary_buffer: 0.1\n" +
                                    circle_only.substr(circle_only.find("  obstacles:"));
-  const Scenario buffered = parseScenario(with_buffers, "buffered.yaml", builtinSystems());
+  const Scenario buffered = parseScenario(with_buffers, "buffered.yaml", systemRegistry());
   EXPECT_EQ(buffered.world.bounds().min_x, 0.1);
   EXPECT_EQ(buffered.world.bounds().max_y, 9.9);
   double nearest = INFINITY;
@@ -215,7 +215,7 @@ TEST(ScenarioParse, CirclesAndBuffersBecomeConservativePolygonsAndBounds) {
 // The official BBoE goals: a ball in the system's own distance, velocity included, which the
 // writer keeps.
 TEST(ScenarioParse, ADistanceGoalIsABallInTheSystemsDistance) {
-  const Scenario car = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/car_with_trailer.yaml", builtinSystems());
+  const Scenario car = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/official/car_with_trailer.yaml", systemRegistry());
   State x = car.goal.goal;
   x[0] += 0.5;
   EXPECT_TRUE(car.goal.contains(x));
@@ -226,12 +226,12 @@ TEST(ScenarioParse, ADistanceGoalIsABallInTheSystemsDistance) {
   x[2] = 3.0;                          // yaw weighs 0 in the official distance
   EXPECT_TRUE(car.goal.contains(x));
   EXPECT_DOUBLE_EQ(car.goal.positionRadius(), 0.6);
-  const Scenario again = parseScenario(scenarioToYaml(car), "written.yaml", builtinSystems());
+  const Scenario again = parseScenario(scenarioToYaml(car), "written.yaml", systemRegistry());
   ASSERT_TRUE(again.goal.ball != nullptr);
   EXPECT_EQ(again.goal.ball->metric, GoalDistance::kSystem);
   EXPECT_EQ(again.goal.ball->radius, 0.6);
   EXPECT_FALSE(again.goal.contains(State(State::Zero(6))));
-  EXPECT_THROW(parseScenario(kValid + "goal_tolerance: {distance: 0}\n", "bad.yaml", builtinSystems()), InputError);
+  EXPECT_THROW(parseScenario(kValid + "goal_tolerance: {distance: 0}\n", "bad.yaml", systemRegistry()), InputError);
 }
 
 TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
@@ -293,7 +293,7 @@ TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.description);
     try {
-      parseScenario(c.text, "bad.yaml", builtinSystems());
+      parseScenario(c.text, "bad.yaml", systemRegistry());
       ADD_FAILURE() << "no InputError";
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), "bad.yaml");
@@ -308,7 +308,7 @@ TEST(ScenarioParse, StateOutsideTheSystemsBoundsIsRefused) {
 robots: [{type: unicycle, start: [1, 1, 0, 2, 0], goal: [9, 9, 0, 0, 0]}]
 )";
   try {
-    parseScenario(text, "fast.yaml", builtinSystems());
+    parseScenario(text, "fast.yaml", systemRegistry());
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "robots[0].start");
@@ -318,7 +318,7 @@ robots: [{type: unicycle, start: [1, 1, 0, 2, 0], goal: [9, 9, 0, 0, 0]}]
 
 TEST(ScenarioParse, SyntaxErrorsNameTheLine) {
   try {
-    parseScenario("name: x\nenvironment: {min: [0, 0]\nrobots: []\n", "broken.yaml", builtinSystems());
+    parseScenario("name: x\nenvironment: {min: [0, 0]\nrobots: []\n", "broken.yaml", systemRegistry());
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "broken.yaml");
@@ -328,12 +328,12 @@ TEST(ScenarioParse, SyntaxErrorsNameTheLine) {
 
 TEST(ScenarioParse, NameDefaultsToTheFileStem) {
   const std::string text = replaced("name: valid\n", "");
-  EXPECT_EQ(parseScenario(text, "dir/stem.yaml", builtinSystems()).name, "stem");
+  EXPECT_EQ(parseScenario(text, "dir/stem.yaml", systemRegistry()).name, "stem");
 }
 
 TEST(ScenarioLoad, MissingFileNamesThePath) {
   try {
-    loadScenario("/nonexistent/scenario.yaml", builtinSystems());
+    loadScenario("/nonexistent/scenario.yaml", systemRegistry());
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/scenario.yaml");
@@ -347,7 +347,7 @@ namespace bboe {
 namespace {
 
 TEST(ScenarioParse, StateTolerancesHoldTheNamedComponents) {
-  const Scenario s = loadScenario(shipped("unicycle"), builtinSystems());
+  const Scenario s = loadScenario(shipped("unicycle"), systemRegistry());
   ASSERT_EQ(s.goal.components.size(), 2u);
   State x = s.goal.goal;
   EXPECT_TRUE(s.goal.contains(x));
@@ -356,7 +356,7 @@ TEST(ScenarioParse, StateTolerancesHoldTheNamedComponents) {
   x[3] = -0.05;
   x[4] = 0.05;
   EXPECT_TRUE(s.goal.contains(x));
-  const Scenario again = parseScenario(scenarioToYaml(s), "written.yaml", builtinSystems());
+  const Scenario again = parseScenario(scenarioToYaml(s), "written.yaml", systemRegistry());
   EXPECT_EQ(again.goal.components.size(), 2u);
   EXPECT_FALSE(again.goal.contains(State(State::Zero(5))));
   const std::string head = scenarioToYaml(s).substr(0, scenarioToYaml(s).find("goal_tolerance"));
@@ -366,7 +366,7 @@ TEST(ScenarioParse, StateTolerancesHoldTheNamedComponents) {
                                    std::pair{"{distance: 0.5, dynobench: 0.03}", "goal_tolerance.dynobench"},
                                    std::pair{"{dynobnech: 0.03}", "goal_tolerance.dynobnech"}}) {
     try {
-      parseScenario(head + "goal_tolerance: " + bad + "\n", "bad.yaml", builtinSystems());
+      parseScenario(head + "goal_tolerance: " + bad + "\n", "bad.yaml", systemRegistry());
       ADD_FAILURE() << bad << " accepted";
     } catch (const InputError& e) {
       EXPECT_EQ(e.field(), field) << bad;

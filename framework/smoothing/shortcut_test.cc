@@ -26,7 +26,7 @@ struct RandomCase {
 RandomCase randomCase(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto system = builtinSystems().makeDefault("diff_drive");
+  const auto system = systemRegistry().makeDefault("diff_drive");
   const double sx = 2.0 + 2.0 * unit(rng), sy = 2.0 + 2.0 * unit(rng);
   std::string boxes;
   for (int b = 0; b < 12; ++b) {
@@ -39,7 +39,7 @@ RandomCase randomCase(std::uint64_t seed) {
   const Scenario probe = parseScenario(fmt::format("name: probe\n{}robots:\n  - type: diff_drive\n    start: [{}, {}, 0]\n"
                                                    "    goal: [{}, {}, 0]\n",
                                                    world, sx, sy, sx, sy),
-                                       "probe.yaml", builtinSystems());
+                                       "probe.yaml", systemRegistry());
   const StateValidityChecker checker(*system, probe.world);
   ValidityWorkspace ws;
   State x(3);
@@ -61,7 +61,7 @@ RandomCase randomCase(std::uint64_t seed) {
   Scenario scenario = parseScenario(fmt::format("name: random\n{}robots:\n  - type: diff_drive\n    start: [{}, {}, 0]\n"
                                                 "    goal: [{}, {}, {}]\ngoal_tolerance: {{position: 0.2, yaw: 0.3}}\n",
                                                 world, sx, sy, end[0], end[1], end[2]),
-                                    "random.yaml", builtinSystems());
+                                    "random.yaml", systemRegistry());
   return {std::move(scenario), std::move(solution)};
 }
 
@@ -101,7 +101,7 @@ TEST(Shortcut, TheSameSeedGivesTheSameResult) {
 }
 
 TEST(Shortcut, DiffDriveSteerLandsOnTheTargetState) {
-  const auto system = builtinSystems().makeDefault("diff_drive");
+  const auto system = systemRegistry().makeDefault("diff_drive");
   State from(3), to(3);
   from << 1.0, 2.0, 0.3;
   to << 4.0, -1.5, -2.8;
@@ -116,8 +116,8 @@ TEST(Shortcut, DiffDriveSteerLandsOnTheTargetState) {
 }
 
 TEST(Shortcut, OnlyDiffDriveHasAnExactSteer) {
-  EXPECT_FALSE(builtinSystems().makeDefault("unicycle")->exactSteer(State::Zero(5), State::Ones(5)));
-  EXPECT_FALSE(builtinSystems().makeDefault("car_with_trailer")->exactSteer(State::Zero(4), State::Ones(4)));
+  EXPECT_FALSE(systemRegistry().makeDefault("unicycle")->exactSteer(State::Zero(5), State::Ones(5)));
+  EXPECT_FALSE(systemRegistry().makeDefault("car_with_trailer")->exactSteer(State::Zero(4), State::Ones(4)));
 }
 
 // Systems without an exact steer shortcut through optimised steers: on saved bboe solutions of
@@ -125,7 +125,7 @@ TEST(Shortcut, OnlyDiffDriveHasAnExactSteer) {
 TEST(Shortcut, OptimizedSteersValidateOnTheSecondOrderUnicycleAndTheCar) {
   for (const char* name : {"unicycle", "car_with_trailer"}) {
     const std::string root = BBOE_SOURCE_DIR;
-    const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", builtinSystems());
+    const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", systemRegistry());
     const Solution input = loadSolution(root + "/experiments/smoothing/inputs/" + name + "_seed1.json");
     ShortcutOptions options;
     options.time_budget_s = 600.0;

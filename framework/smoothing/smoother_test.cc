@@ -61,7 +61,7 @@ struct Case {
 };
 
 Case makeCase(const std::string& system_name, const State& start, const std::vector<Move>& moves) {
-  const auto system = builtinSystems().makeDefault(system_name);
+  const auto system = systemRegistry().makeDefault(system_name);
   Solution solution = integrateMoves(*system, start, moves);
   const std::string yaml = fmt::format(R"(
 name: smoother_test
@@ -77,7 +77,7 @@ robots:
 goal_tolerance: {{position: 0.3}}
 )",
                                        system_name, numbers(start), numbers(solution.segments.back().end));
-  return {parseScenario(yaml, "smoother_test.yaml", builtinSystems()), std::move(solution)};
+  return {parseScenario(yaml, "smoother_test.yaml", systemRegistry()), std::move(solution)};
 }
 
 // Forward, a left arc, a point turn back, forward again: every junction jumps in v or w.
@@ -163,7 +163,7 @@ TEST(SmootherTest, FallsBackOnAPathTheRobotCannotFollow) {
   Case c = diffDriveCase();
   const std::filesystem::path model = std::filesystem::temp_directory_path() / "smoother_test_no_acceleration.yaml";
   std::ofstream(model) << "max_acc_abs: 0\nmax_angular_acc: 0\n";
-  c.scenario.system = builtinSystems().makeFromModelFile("diff_drive", model.string());
+  c.scenario.system = systemRegistry().makeFromModelFile("diff_drive", model.string());
   const SmoothingResult result = smoothSolution(c.scenario, c.solution);
   EXPECT_FALSE(result.report.smoothed);
   EXPECT_EQ(solutionToJson(result.solution).dump(), solutionToJson(c.solution).dump());

@@ -63,7 +63,7 @@ BENCHMARK(BM_TimeOptimalProfileAndJerkRefinement)
 // bboe solutions of one shipped scenario, one per iteration in turn.
 void BM_SmoothSavedSolutions(benchmark::State& state, const std::string& name) {
   const std::string root = BBOE_SOURCE_DIR;
-  const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", builtinSystems());
+  const Scenario scenario = loadScenario(root + "/experiments/scenarios/" + name + ".yaml", systemRegistry());
   std::vector<Solution> inputs;
   for (int seed = 1; seed <= 20; ++seed) {
     inputs.push_back(loadSolution(root + "/experiments/smoothing/inputs/" + name + "_seed" + std::to_string(seed) + ".json"));

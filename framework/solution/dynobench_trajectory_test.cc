@@ -24,7 +24,7 @@ const Problem kProblems[] = {{"unicycle1_v0", "bugtrap_0"}, {"unicycle1_v0", "ki
                              {"car1_v0", "bugtrap_0"},      {"car1_v0", "kink_0"},      {"car1_v0", "parallelpark_0"}};
 
 Scenario problemScenario(const Problem& p) {
-  return loadScenario(kData + "envs/" + p.system + "/" + p.name + ".yaml", builtinSystems());
+  return loadScenario(kData + "envs/" + p.system + "/" + p.name + ".yaml", systemRegistry());
 }
 
 Solution imported(const Problem& p, const Scenario& scenario) {
@@ -98,7 +98,7 @@ TEST(DynobenchTrajectory, ExportThenImportGivesTheSameSolution) {
 TEST(DynobenchTrajectory, MalformedFilesNameTheField) {
   const std::string path = ::testing::TempDir() + "/bad.yaml";
   std::ofstream(path) << "states:\n  - [0, 0, 0]\n  - [0, 0]\nactions:\n  - [0, 0]\n";
-  const std::shared_ptr<const System> system = builtinSystems().makeDefault("unicycle1_v0");
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault("unicycle1_v0");
   try {
     loadDynobenchTrajectory(path, *system);
     FAIL() << "accepted a short state";

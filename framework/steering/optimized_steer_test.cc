@@ -11,7 +11,7 @@ namespace {
 // bounds, and `end` is where the controls lead.
 TEST(OptimizedSteer, ReachesAStateTheSystemCanReach) {
   for (const char* name : {"unicycle", "car_with_trailer"}) {
-    const auto system = builtinSystems().makeDefault(name);
+    const auto system = systemRegistry().makeDefault(name);
     State from = State::Zero(system->stateDim());
     from[0] = 3.0;
     from[1] = 2.0;

@@ -66,7 +66,7 @@ class SolutionBuilder {
 
 class ValidatorTest : public ::testing::Test {
  protected:
-  ValidatorTest() : scenario_(parseScenario(kScenarioYaml, "validator_test.yaml", builtinSystems())) {}
+  ValidatorTest() : scenario_(parseScenario(kScenarioYaml, "validator_test.yaml", systemRegistry())) {}
 
   // 10 s straight east to (6, 1), then 3 s on a 1 m radius left arc: ends near (7.0, 1.93).
   Solution validSolution() const {

@@ -22,7 +22,7 @@ constexpr std::size_t kStates = 4096;  // cycled through, so branch history does
 
 // The shipped hard scenario (20 x 20 m, 25 % covered, walls with 1.0-1.4 m gaps).
 World benchmarkWorld() {
-  Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/hard.yaml", builtinSystems());
+  Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/hard.yaml", systemRegistry());
   return std::move(scenario.world);
 }
 
@@ -46,7 +46,7 @@ std::vector<State> randomStates(const System& system) {
 
 // StateValidityChecker::isValid: state bounds, footprint placement and the world query.
 void BM_FootprintCheck(benchmark::State& state, const std::string& system_name) {
-  const std::shared_ptr<const System> system = builtinSystems().makeDefault(system_name);
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault(system_name);
   const World world = benchmarkWorld();
   const StateValidityChecker checker(*system, world);
   const std::vector<State> states = randomStates(*system);
@@ -64,7 +64,7 @@ void BM_FootprintCheck(benchmark::State& state, const std::string& system_name) 
 
 // World::isValid alone, on footprints placed beforehand.
 void BM_WorldQuery(benchmark::State& state, const std::string& system_name) {
-  const std::shared_ptr<const System> system = builtinSystems().makeDefault(system_name);
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault(system_name);
   const World world = benchmarkWorld();
   std::vector<Footprint> footprints(kStates);
   const std::vector<State> states = randomStates(*system);

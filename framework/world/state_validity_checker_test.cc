@@ -123,7 +123,7 @@ namespace {
 // closer than the radius to the box, whatever the direction (the official test is
 // distance < radius); the polygon may refuse up to 2 % further out, never less.
 TEST(CircleFootprintContact, TheDiscCollidesWithinItsRadiusInEveryDirection) {
-  const std::shared_ptr<const System> system = builtinSystems().makeDefault("official_unicycle");
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault("official_unicycle");
   const World world({0, 0, 10, 10}, {Polygon{{{4, 4}, {6, 4}, {6, 6}, {4, 6}}}});
   const StateValidityChecker checker(*system, world);
   ValidityWorkspace ws;
@@ -148,7 +148,7 @@ TEST(CircleFootprintContact, TheDiscCollidesWithinItsRadiusInEveryDirection) {
 }
 
 TEST(CircleFootprintContact, TheDiscStaysItsRadiusInsideTheWalls) {
-  const std::shared_ptr<const System> system = builtinSystems().makeDefault("official_unicycle");
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault("official_unicycle");
   const World world({0, 0, 10, 10}, {});
   const StateValidityChecker checker(*system, world);
   ValidityWorkspace ws;

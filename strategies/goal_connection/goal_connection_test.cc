@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/validation/validator.h"
 #include "systems/system_registry.h"
 
@@ -12,7 +12,7 @@ namespace {
 const std::string kProblems = std::string(BBOE_SOURCE_DIR) + "/tests/data/dynobench/envs/";
 
 TEST(GoalConnection, SteersANearbyStateIntoDynobenchsGoal) {
-  const Scenario s = loadScenario(kProblems + "unicycle1_v0/kink_0.yaml", builtinSystems());
+  const Scenario s = loadScenario(kProblems + "unicycle1_v0/kink_0.yaml", systemRegistry());
   State near = s.goal.goal;
   near[0] -= 0.15;
   near[1] += 0.05;
@@ -30,7 +30,7 @@ TEST(GoalConnection, SteersANearbyStateIntoDynobenchsGoal) {
 }
 
 TEST(GoalConnection, RefusesWhatItCannotReach) {
-  const Scenario s = loadScenario(kProblems + "unicycle1_v0/parallelpark_0.yaml", builtinSystems());
+  const Scenario s = loadScenario(kProblems + "unicycle1_v0/parallelpark_0.yaml", systemRegistry());
   State far = s.start;  // metres away: 30 steps at 0.5 m/s cannot close it
   EXPECT_FALSE(connectToGoal(s, far, {.steps = 5}).has_value());
 }
@@ -38,8 +38,8 @@ TEST(GoalConnection, RefusesWhatItCannotReach) {
 // With the step, a bundle planner meets dynobench's own goal test, and the validator agrees.
 TEST(GoalConnection, ConnectedPlannerSolutionsPassTheValidator) {
   for (const char* problem : {"unicycle1_v0/kink_0.yaml", "unicycle2_v0/parallelpark_0.yaml"}) {
-    const Scenario s = loadScenario(kProblems + problem, builtinSystems());
-    std::unique_ptr<Planner> planner = builtinPlanners().make("bboe+connect");
+    const Scenario s = loadScenario(kProblems + problem, systemRegistry());
+    std::unique_ptr<Planner> planner = plannerRegistry().make("bboe+connect");
     const PlanResult r = setupAndSolve(*planner, {&s, nullptr, "default", 1}, 30.0);
     ASSERT_TRUE(r.solution.solved) << problem;
     const ValidationReport report = validateSolution(s, r.solution);

@@ -1,6 +1,7 @@
 // The OMPL adapters against our own System, goal region and validator, and the five OMPL
 // planners on a small two-box diff_drive scenario (success and validation, never time).
 #include "strategies/ompl/ompl_planners.h"
+#include "strategies/registries.h"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ class OmplTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(omplSeedOnce(kProcessSeed)); }
   static const Scenario& easy() {
-    static const Scenario scenario = parseScenario(kEasyYaml, "ompl_easy.yaml", builtinSystems());
+    static const Scenario scenario = parseScenario(kEasyYaml, "ompl_easy.yaml", systemRegistry());
     return scenario;
   }
 };
@@ -111,19 +112,19 @@ TEST_F(OmplTest, GoalIsOurGoalRegion) {
 
 TEST_F(OmplTest, BuiltinsDeclareOmplDefaults) {
   for (const char* name : {"ompl.rrt", "ompl.sst", "ompl.kpiece1", "ompl.pdst", "ompl.est"})
-    EXPECT_NE(builtinPlanners().find(name), nullptr) << name;
-  EXPECT_EQ(builtinPlanners().make("ompl.rrt")->params().values()["goal_bias"], 0.05);
-  const nlohmann::json sst = builtinPlanners().make("ompl.sst")->params().values();
+    EXPECT_NE(plannerRegistry().find(name), nullptr) << name;
+  EXPECT_EQ(plannerRegistry().make("ompl.rrt")->params().values()["goal_bias"], 0.05);
+  const nlohmann::json sst = plannerRegistry().make("ompl.sst")->params().values();
   EXPECT_EQ(sst["selection_radius"], 0.2);
   EXPECT_EQ(sst["pruning_radius"], 0.1);
-  EXPECT_EQ(builtinPlanners().make("ompl.kpiece1")->params().values()["border_fraction"], 0.8);
+  EXPECT_EQ(plannerRegistry().make("ompl.kpiece1")->params().values()["border_fraction"], 0.8);
 }
 
 class SolvesEasy : public OmplTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(SolvesEasy, SeedsOneToTenSolveAndValidate) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const std::unique_ptr<Planner> planner = builtinPlanners().make(GetParam());
+    const std::unique_ptr<Planner> planner = plannerRegistry().make(GetParam());
     PlanningProblem problem;
     problem.scenario = &easy();
     problem.seed = seed;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "strategies/search/heuristic_radius.h"
 #include "systems/system_registry.h"
@@ -17,14 +17,14 @@ const Scenario& scenario(const std::string& name) {
   static std::map<std::string, Scenario> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
-    it = cache.emplace(name, loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + name + ".yaml", builtinSystems())).first;
+    it = cache.emplace(name, loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/" + name + ".yaml", systemRegistry())).first;
   }
   return it->second;
 }
 
 PlanResult plan(const std::string& planner_name, const std::string& scenario_name, std::uint64_t seed, std::uint64_t iterations,
                 const std::vector<std::pair<std::string, std::string>>& params = {}) {
-  std::unique_ptr<Planner> planner = builtinPlanners().make(planner_name);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(planner_name);
   for (const auto& [key, value] : params) planner->params().set(key, value);
   PlanningProblem problem;
   problem.scenario = &scenario(scenario_name);

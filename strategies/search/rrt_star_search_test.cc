@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/input_error.h"
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/validation/validator.h"
 #include "systems/system_registry.h"
 
@@ -32,11 +32,11 @@ goal_tolerance:
 )";
 
 // Through the registration, as `bboe plan --planner rrt_star` makes it.
-std::unique_ptr<Planner> makeRrtStar() { return builtinPlanners().make("rrt_star"); }
+std::unique_ptr<Planner> makeRrtStar() { return plannerRegistry().make("rrt_star"); }
 
 class RrtStarTest : public ::testing::Test {
  protected:
-  RrtStarTest() : scenario_(parseScenario(kScenarioYaml, "rrt_star_test.yaml", builtinSystems())) {}
+  RrtStarTest() : scenario_(parseScenario(kScenarioYaml, "rrt_star_test.yaml", systemRegistry())) {}
 
   PlanResult solve(std::uint64_t seed, const Termination& termination, bool continue_after_first = false) const {
     std::unique_ptr<Planner> planner = makeRrtStar();

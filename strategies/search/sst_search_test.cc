@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/planning/planner_registry.h"
+#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "framework/validation/validator.h"
 #include "systems/system_registry.h"
@@ -11,12 +11,12 @@ namespace bboe {
 namespace {
 
 const Scenario& hard() {
-  static const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/hard.yaml", builtinSystems());
+  static const Scenario scenario = loadScenario(BBOE_SOURCE_DIR "/experiments/scenarios/hard.yaml", systemRegistry());
   return scenario;
 }
 
 PlanResult plan(const std::string& name, const std::vector<std::pair<std::string, std::string>>& params, std::uint64_t seed) {
-  std::unique_ptr<Planner> planner = builtinPlanners().make(name);
+  std::unique_ptr<Planner> planner = plannerRegistry().make(name);
   for (const auto& [key, value] : params) planner->params().set(key, value);
   PlanningProblem problem;
   problem.scenario = &hard();

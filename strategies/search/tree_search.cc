@@ -39,15 +39,16 @@ void TreeSearch::finish(Run& run, const SearchTree& forward, int goal_node) cons
   run.stats.first_solution_cost = s.cost;
 }
 
-const std::vector<DirectionalityEntry>& directionalities() {
-  static const std::vector<DirectionalityEntry> entries = {unidirectionalEntry(), bidirectionalEntry()};
-  return entries;
+NamedRegistry<DirectionalityEntry>& directionalityRegistry() {
+  static NamedRegistry<DirectionalityEntry> registry = [] {
+    NamedRegistry<DirectionalityEntry> r("tree directionality");
+    r.add(unidirectionalEntry());
+    r.add(bidirectionalEntry());
+    return r;
+  }();
+  return registry;
 }
 
-const DirectionalityEntry& directionality(const std::string& name) {
-  for (const DirectionalityEntry& e : directionalities())
-    if (e.name == name) return e;
-  throw InputError("directionality", name, "unknown tree directionality");
-}
+const DirectionalityEntry& directionality(const std::string& name) { return directionalityRegistry().require(name, "directionality"); }
 
 }  // namespace bboe

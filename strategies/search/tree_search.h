@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/named_registry.h"
 #include "framework/planning/planner.h"
 #include "strategies/extender.h"
 #include "strategies/search/search_tree.h"
@@ -53,7 +54,9 @@ struct DirectionalityEntry {
 
 DirectionalityEntry unidirectionalEntry();
 DirectionalityEntry bidirectionalEntry();
-const std::vector<DirectionalityEntry>& directionalities();
+// The process's directionalities: the built-ins, then any registered since.
+NamedRegistry<DirectionalityEntry>& directionalityRegistry();
+// Throws InputError("directionality", name, ...) when unknown.
 const DirectionalityEntry& directionality(const std::string& name);
 
 }  // namespace bboe

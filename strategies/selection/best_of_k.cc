@@ -29,13 +29,13 @@ class BestOfRandom final : public EdgeSelection {
 
 EdgeSelectionEntry bestOfKEntry() {
   return {"best_of_k", "evaluate K random near edges, keep the valid one ending closest to the target",
-          {"K"},
-          [](const SelectionOptions& o) { return std::make_unique<BestOfRandom>([k = o.best_of_k](int) { return k; }); }};
+          {kBestOfK},
+          [](const SelectionOptions& o) { return std::make_unique<BestOfRandom>([k = o.integer(kBestOfK.name)](int) { return k; }); }};
 }
 
 EdgeSelectionEntry bestOfMEntry() {
   return {"best_of_m", "the authors' reverse tree: M (|near|/N unless set) random near edges, keep the valid one ending closest",
-          {"N", "M"},
+          {kSkipN, kRanksM},
           [](const SelectionOptions& o) { return std::make_unique<BestOfRandom>([o](int n) { return ranksM(n, o); }); }};
 }
 

@@ -21,7 +21,7 @@ class BiasedSkipN final : public EdgeSelection {
 
 EdgeSelectionEntry biasedSkipNEntry() {
   return {"biased_skip_n", "beta_biased: ranks 0, N, 2N, ... (or 0, |near|/M, ... when M is set) of the near edges sorted by end distance to the target",
-          {"N", "M"},
+          {kSkipN, kRanksM},
           [](const SelectionOptions& o) { return std::make_unique<BiasedSkipN>(o); }};
 }
 

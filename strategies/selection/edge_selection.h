@@ -1,23 +1,49 @@
 #pragma once
 // Edge-selection strategies (paper Sec. III-B): which near edges to try, in which order.
-// A new strategy is one file in strategies/selection/ and one line in edge_selection_registry.cc.
+// A new strategy is one file in strategies/selection/ (its class and its entry function, built
+// because the folder is globbed) and one registration line in edge_selection_registry.cc; a
+// program or a plug-in registers its own with edgeSelectionRegistry().add().
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "framework/core/named_registry.h"
 #include "framework/core/random.h"
 #include "strategies/selection/edge_candidates.h"
 
 namespace bboe {
 
-struct SelectionOptions {
-  int skip_n = 500;       // N of beta_biased
-  int ranks_m = 0;        // M fixed (skip |near| / M); 0: M = |near| / N
-  int best_of_k = 100;    // K of best_of_k
+// A parameter a strategy reads, declared by its entry; the planner declares it in its ParamSet
+// (so --param, manifests, `bboe list` and results see it). Strategies of one planner that
+// declare the same name share one value, so they must declare it alike (N is read by beta_biased
+// and beta_random).
+struct StrategyParam {
+  std::string name;
+  double default_value = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+  bool integer = true;
+  std::string doc;
+  bool operator==(const StrategyParam&) const = default;
 };
+
+// The values of a strategy's parameters by name; makeEdgeSelection fills in the defaults of
+// those not given.
+struct SelectionOptions {
+  std::map<std::string, double> values;
+  // Throws std::logic_error for a parameter the strategy did not declare.
+  double at(const std::string& name) const;
+  int integer(const std::string& name) const { return static_cast<int>(at(name)); }
+};
+
+// The built-in strategies' parameters.
+extern const StrategyParam kSkipN;     // N of beta_biased
+extern const StrategyParam kRanksM;    // M fixed (skip |near| / M); 0: M = |near| / N
+extern const StrategyParam kBestOfK;   // K of best_of_k
 
 class EdgeSelection {
  public:
@@ -30,22 +56,13 @@ class EdgeSelection {
 struct EdgeSelectionEntry {
   std::string name;
   std::string summary;
-  // The SelectionOptions it reads, by parameter name ("N", "M", "K"): a planner declares only
-  // the parameters of the strategies it uses.
-  std::vector<std::string> reads;
+  // The parameters it reads: a planner declares only those of the strategies it uses.
+  std::vector<StrategyParam> params;
   std::function<std::unique_ptr<EdgeSelection>(const SelectionOptions&)> make;
 };
 
-// Each strategy file defines one of these.
-EdgeSelectionEntry biasedSkipNEntry();
-EdgeSelectionEntry randomEdgesEntry();
-EdgeSelectionEntry bestOfKEntry();
-EdgeSelectionEntry bestOfMEntry();
-EdgeSelectionEntry fullBoeEntry();
-EdgeSelectionEntry randomSingleEntry();
-EdgeSelectionEntry rankTableSkipNEntry();
-
-const std::vector<EdgeSelectionEntry>& edgeSelections();
+// The process's strategies: the built-ins, then any registered since.
+NamedRegistry<EdgeSelectionEntry>& edgeSelectionRegistry();
 // Throws InputError("strategy", name, ...) when unknown.
 const EdgeSelectionEntry& edgeSelection(const std::string& name);
 std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options);
@@ -54,8 +71,9 @@ std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const 
 inline int skipMultiple(int near_count, int skip_n) { return near_count / skip_n > 0 ? near_count / skip_n : 1; }
 // M and the skip between ranks of beta_biased: the paper's M = |near| / N, or a fixed M with
 // skip |near| / M (at least 1).
-inline int ranksM(int near_count, const SelectionOptions& o) { return o.ranks_m > 0 ? o.ranks_m : skipMultiple(near_count, o.skip_n); }
-inline int rankSkip(int near_count, const SelectionOptions& o) { return o.ranks_m > 0 ? skipMultiple(near_count, o.ranks_m) : o.skip_n; }
+// They read kSkipN and kRanksM.
+int ranksM(int near_count, const SelectionOptions& o);
+int rankSkip(int near_count, const SelectionOptions& o);
 
 // Tries the near edges at the given positions (EdgeCandidates::at) and keeps the valid
 // expansion that ends closest to the target.

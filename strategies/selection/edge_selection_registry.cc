@@ -1,29 +1,63 @@
-#include "framework/core/input_error.h"
 #include "strategies/selection/edge_selection.h"
+
+#include <stdexcept>
+
+#include "framework/core/input_error.h"
 
 namespace bboe {
 
-const std::vector<EdgeSelectionEntry>& edgeSelections() {
-  static const std::vector<EdgeSelectionEntry> entries = {
-      biasedSkipNEntry(),
-      randomEdgesEntry(),
-      bestOfKEntry(),
-      bestOfMEntry(),
-      fullBoeEntry(),
-      randomSingleEntry(),
-      rankTableSkipNEntry(),
-  };
-  return entries;
+const StrategyParam kSkipN{"N", 500, 1, 1000000, true, "the skip of beta_biased: ranks 0, N, 2N, ...; M = |near| / N"};
+const StrategyParam kRanksM{"M", 0, 0, 1000000, true,
+                            "ranks of beta_biased and size of beta_random; 0: the paper's M = |near| / N, else the skip is |near| / M"};
+const StrategyParam kBestOfK{"K", 100, 1, 1000000, true, "edges evaluated by best_of_k"};
+
+double SelectionOptions::at(const std::string& name) const {
+  const auto it = values.find(name);
+  if (it == values.end()) throw std::logic_error("edge-selection parameter not declared by the strategy: " + name);
+  return it->second;
 }
 
-const EdgeSelectionEntry& edgeSelection(const std::string& name) {
-  for (const EdgeSelectionEntry& e : edgeSelections())
-    if (e.name == name) return e;
-  throw InputError("strategy", name, "unknown edge-selection strategy");
+int ranksM(int near_count, const SelectionOptions& o) {
+  const int m = o.integer(kRanksM.name);
+  return m > 0 ? m : skipMultiple(near_count, o.integer(kSkipN.name));
 }
+
+int rankSkip(int near_count, const SelectionOptions& o) {
+  const int m = o.integer(kRanksM.name);
+  return m > 0 ? skipMultiple(near_count, m) : o.integer(kSkipN.name);
+}
+
+// The built-in strategies, one registration line each: the entry function its file defines,
+// declared and registered from this one list.
+#define BBOE_BUILTIN_STRATEGIES(X) \
+  X(biasedSkipNEntry)              \
+  X(randomEdgesEntry)              \
+  X(bestOfKEntry)                  \
+  X(bestOfMEntry)                  \
+  X(fullBoeEntry)                  \
+  X(randomSingleEntry)             \
+  X(rankTableSkipNEntry)
+
+#define BBOE_DECLARE_STRATEGY(entry) EdgeSelectionEntry entry();
+BBOE_BUILTIN_STRATEGIES(BBOE_DECLARE_STRATEGY)
+
+NamedRegistry<EdgeSelectionEntry>& edgeSelectionRegistry() {
+  static NamedRegistry<EdgeSelectionEntry> registry = [] {
+    NamedRegistry<EdgeSelectionEntry> r("edge-selection strategy");
+#define BBOE_ADD_STRATEGY(entry) r.add(entry());
+    BBOE_BUILTIN_STRATEGIES(BBOE_ADD_STRATEGY)
+    return r;
+  }();
+  return registry;
+}
+
+const EdgeSelectionEntry& edgeSelection(const std::string& name) { return edgeSelectionRegistry().require(name, "strategy"); }
 
 std::unique_ptr<EdgeSelection> makeEdgeSelection(const std::string& name, const SelectionOptions& options) {
-  return edgeSelection(name).make(options);
+  const EdgeSelectionEntry& entry = edgeSelection(name);
+  SelectionOptions complete = options;
+  for (const StrategyParam& p : entry.params) complete.values.emplace(p.name, p.default_value);
+  return entry.make(complete);
 }
 
 std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vector<int>& positions) {

@@ -44,7 +44,7 @@ std::vector<double> twelveDistances() { return {7, 3, 11, 0, 5, 9, 1, 10, 2, 8, 
 TEST(BiasedSkipN, TriesRanksZeroNTwoN) {
   FakeCandidates c(twelveDistances(), {});
   Rng rng(1);
-  const auto selection = makeEdgeSelection("biased_skip_n", {.skip_n = 4});
+  const auto selection = makeEdgeSelection("biased_skip_n", {{{"N", 4}}});
   EXPECT_FALSE(selection->select(c, rng).has_value());  // NULL when every edge collides
   std::vector<int> ranks;
   for (int p : c.tried) ranks.push_back(c.rankOf(p));
@@ -58,7 +58,7 @@ TEST(BiasedSkipN, FallsThroughToTheNextBiasedEdgeOnCollision) {
   const int rank8 = probe.positionOfRank(8);
   FakeCandidates c(d, {rank4, rank8});
   Rng rng(1);
-  const auto e = makeEdgeSelection("biased_skip_n", {.skip_n = 4})->select(c, rng);
+  const auto e = makeEdgeSelection("biased_skip_n", {{{"N", 4}}})->select(c, rng);
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->steps, rank4);
   EXPECT_EQ(c.tried.size(), 2u);
@@ -68,7 +68,7 @@ TEST(RandomEdges, DrawsMDistinctNearEdges) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     FakeCandidates c(twelveDistances(), {});
     Rng rng(seed);
-    EXPECT_FALSE(makeEdgeSelection("random", {.skip_n = 4})->select(c, rng).has_value());
+    EXPECT_FALSE(makeEdgeSelection("random", {{{"N", 4}}})->select(c, rng).has_value());
     ASSERT_EQ(c.tried.size(), 3u);  // M = 12 / 4
     EXPECT_EQ(std::set<int>(c.tried.begin(), c.tried.end()).size(), 3u);
     for (int p : c.tried) EXPECT_TRUE(p >= 0 && p < 12);
@@ -80,7 +80,7 @@ TEST(RandomEdges, CoversTheWholeNeighbourhoodOverManyDraws) {
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     FakeCandidates c(twelveDistances(), {});
     Rng rng(seed);
-    makeEdgeSelection("random", {.skip_n = 4})->select(c, rng);
+    makeEdgeSelection("random", {{{"N", 4}}})->select(c, rng);
     seen.insert(c.tried.begin(), c.tried.end());
   }
   EXPECT_EQ(seen.size(), 12u);
@@ -89,14 +89,14 @@ TEST(RandomEdges, CoversTheWholeNeighbourhoodOverManyDraws) {
 TEST(RandomEdges, AtLeastOneEdgeWhenNearSetIsSmallerThanN) {
   FakeCandidates c({1.0, 2.0, 3.0}, {});
   Rng rng(3);
-  makeEdgeSelection("random", {.skip_n = 500})->select(c, rng);
+  makeEdgeSelection("random", {{{"N", 500}}})->select(c, rng);
   EXPECT_EQ(c.tried.size(), 1u);
 }
 
 TEST(BestOfK, EvaluatesKAndKeepsTheClosestValid) {
   FakeCandidates c(twelveDistances(), {0, 1, 2, 4, 5, 7, 9, 11});
   Rng rng(5);
-  const auto e = makeEdgeSelection("best_of_k", {.best_of_k = 6})->select(c, rng);
+  const auto e = makeEdgeSelection("best_of_k", {{{"K", 6}}})->select(c, rng);
   ASSERT_EQ(c.tried.size(), 6u);
   ASSERT_TRUE(e.has_value());
   const std::set<int> valid = {0, 1, 2, 4, 5, 7, 9, 11};

@@ -25,7 +25,7 @@ class RandomEdges final : public EdgeSelection {
 
 EdgeSelectionEntry randomEdgesEntry() {
   return {"random", "beta_random: M (|near|/N unless set) distinct random near edges, tried in draw order",
-          {"N", "M"},
+          {kSkipN, kRanksM},
           [](const SelectionOptions& o) { return std::make_unique<RandomEdges>(o); }};
 }
 

@@ -28,7 +28,7 @@ class RankTableSkipN final : public EdgeSelection {
 
 EdgeSelectionEntry rankTableSkipNEntry() {
   return {"rank_table_skip_n", "beyond the paper: beta_biased looked up per cell of the target's relative pose, then exact ranks",
-          {"N", "M"},
+          {kSkipN, kRanksM},
           [](const SelectionOptions& o) { return std::make_unique<RankTableSkipN>(o); }};
 }
 

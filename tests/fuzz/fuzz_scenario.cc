@@ -6,7 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    bboe::parseScenario(bboe::fuzz::text(data, size), "fuzz.yaml", bboe::builtinSystems());
+    bboe::parseScenario(bboe::fuzz::text(data, size), "fuzz.yaml", bboe::systemRegistry());
   } catch (const bboe::InputError&) {
   }
   return 0;

@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module and plug-ins are shared objects built from these libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -45,6 +47,7 @@ add_subdirectory(framework)
 add_subdirectory(systems)
 add_subdirectory(strategies)
 add_subdirectory(experiments)
+add_subdirectory(api)
 # The command line sits above every library it drives: framework, strategies and experiments.
 add_subdirectory(cli)
 add_subdirectory(tests)
@@ -52,10 +55,25 @@ if(BBOE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# The one library every executable, test and benchmark links.
-add_library(bboe_all INTERFACE)
-target_link_libraries(bboe_all INTERFACE bboe_framework bboe_systems bboe_strategies bboe_experiments)
-add_library(bboe::bboe ALIAS bboe_all)
+# The installed library, bboe::bboe (third_party_configs/bboe_package.cmake): the facade and
+# every layer below it. The executable is `bboe`, so the library target is bboe_library.
+add_library(bboe_library INTERFACE)
+target_link_libraries(bboe_library INTERFACE bboe_api bboe_framework bboe_systems bboe_strategies)
+target_include_directories(bboe_library INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+set_target_properties(bboe_library PROPERTIES EXPORT_NAME bboe)
+add_library(bboe::bboe ALIAS bboe_library)
 
 add_executable(bboe cli/main.cc)
+# A plug-in (bboe --plugin) takes every BBoE symbol from the executable: it exports them, and
+# holds the whole public libraries, not only what the CLI itself calls.
+set_target_properties(bboe PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(bboe PRIVATE bboe_cli)
+set(bboe_whole_archives bboe_api bboe_strategies bboe_planning bboe_bundle bboe_scenario bboe_solution bboe_validation
+    bboe_world bboe_systems bboe_steering bboe_smoothing bboe_drawing)
+if(BBOE_HAVE_OMPL)
+  list(APPEND bboe_whole_archives bboe_ompl_planners)
+endif()
+list(TRANSFORM bboe_whole_archives REPLACE "(.+)" "$<TARGET_FILE:\\1>" OUTPUT_VARIABLE bboe_whole_archive_files)
+target_link_options(bboe PRIVATE "LINKER:--whole-archive" ${bboe_whole_archive_files} "LINKER:--no-whole-archive")
+
+include(third_party_configs/bboe_package.cmake)

@@ -13,4 +13,4 @@ add_library(bboe_cli STATIC
   cli_dynobench.cc
   planner_arguments.cc
 )
-target_link_libraries(bboe_cli PUBLIC bboe_framework bboe_systems bboe_strategies bboe_experiments CLI11::CLI11 fmt::fmt TBB::tbb)
+target_link_libraries(bboe_cli PUBLIC bboe_api bboe_framework bboe_systems bboe_strategies bboe_experiments CLI11::CLI11 fmt::fmt TBB::tbb)

@@ -10,6 +10,7 @@
 
 #include "cli/cli_context.h"
 #include "framework/core/input_error.h"
+#include "strategies/plugins.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
@@ -67,6 +68,8 @@ int runCli(int argc, char** argv) {
   app.fallthrough();
   app.add_option("--threads", ctx.threads, "Worker threads for TBB-parallel work (0: all cores)")
       ->check(wholeNumberAtLeast(0));
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins, "Shared library whose planners, strategies or systems to register (repeatable)");
 
   addListCommand(app, ctx);
   addScenarioCommands(app, ctx);
@@ -80,7 +83,9 @@ int runCli(int argc, char** argv) {
   addDynobenchCommands(app, ctx);
 
   std::unique_ptr<tbb::global_control> thread_limit;
+  // Before any subcommand runs, so that `list`, `plan` and `sweep` see the plug-ins' entries.
   app.parse_complete_callback([&] {
+    for (const std::string& plugin : plugins) loadPlugin(plugin);
     if (ctx.threads > 0) {
       thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                           static_cast<std::size_t>(ctx.threads));
@@ -91,6 +96,9 @@ int runCli(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const InputError& e) {  // a plug-in that cannot be loaded
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
   }
   return ctx.exit_code;
 }

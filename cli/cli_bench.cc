@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/cli_context.h"
+#include "bboe/bboe.h"
 #include "cli/planner_arguments.h"
 #include "framework/bundle/bundle_identity_check.h"
 #include "framework/core/input_error.h"
@@ -49,9 +50,7 @@ std::vector<std::string> paramsFor(const std::string& planner, const std::vector
 }
 
 std::unique_ptr<Planner> makeConfigured(const std::string& name, const BenchArguments& args) {
-  std::unique_ptr<Planner> planner = plannerRegistry().make(name);
-  applyParamAssignments(*planner, paramsFor(name, args.params));
-  return planner;
+  return makePlanner(name, paramAssignments(paramsFor(name, args.params)));
 }
 
 int runBench(const BenchArguments& args, const CliContext& ctx) {
@@ -64,8 +63,7 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
   }
   // The bundle is read (and checked against every scenario's system) before anything is printed.
   std::optional<EdgeBundle> bundle;
-  PlanningProblem with_bundle;
-  useBundleFile(args.bundle, *scenarios.front().system, bundle, with_bundle);
+  if (!args.bundle.empty()) bundle.emplace(loadBundle(args.bundle, *scenarios.front().system));
   for (const Scenario& scenario : scenarios) {
     if (bundle) requireBundleMatches(bundle->identity(), *scenario.system, args.bundle);
   }
@@ -75,8 +73,10 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
   for (const Scenario& scenario : scenarios) {
     PlanningProblem problem;
     problem.scenario = &scenario;
-    problem.bundle = with_bundle.bundle;
-    problem.bundle_label = with_bundle.bundle_label;
+    if (bundle) {
+      problem.bundle = &*bundle;
+      problem.bundle_label = args.bundle;
+    }
     for (const std::string& name : args.planners) {
       std::vector<double> times, costs, iterations, setups;
       PhaseTimes phases;

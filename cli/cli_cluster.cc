@@ -12,6 +12,7 @@
 #include "experiments/process_runner.h"
 #include "experiments/shard_merge.h"
 #include "experiments/slurm_job.h"
+#include "strategies/plugins.h"
 #include "framework/core/input_error.h"
 
 namespace bboe {
@@ -56,6 +57,7 @@ int runSlurm(ClusterArguments& args) {
   if (job.shards < 1) throw InputError("bboe slurm", "--shards", "expected at least 1");
   if (job.cpus_per_task < 1) throw InputError("bboe slurm", "--cpus-per-task", "expected at least 1");
   job.bboe = currentExecutable();
+  job.plugins = loadedPlugins();
   job.manifest = std::filesystem::absolute(args.manifest).string();
   job.out = std::filesystem::absolute(args.out).string();
   job.name = manifest.name;

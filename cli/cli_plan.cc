@@ -3,6 +3,7 @@
 #include <map>
 
 #include "cli/cli_context.h"
+#include "bboe/bboe.h"
 #include "cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/scenario_drawing.h"
@@ -49,25 +50,19 @@ void drawPath(SvgDrawing& drawing, const Scenario& scenario, const Solution& sol
 
 int runPlan(const PlanArguments& args, const CliContext& ctx) {
   const Scenario scenario = loadScenario(args.scenario, *ctx.systems);
-  std::unique_ptr<Planner> planner = plannerRegistry().make(args.planner);
-  applyParamAssignments(*planner, args.params);
+  PlanRequest request{.planner = args.planner, .params = paramAssignments(args.params), .seed = args.seed,
+                      .time_limit_s = args.time_limit_s, .max_iterations = args.max_iterations,
+                      .sketch_trees = !args.svg.empty()};
   std::optional<EdgeBundle> bundle;
-  PlanningProblem problem;
-  problem.scenario = &scenario;
-  problem.seed = args.seed;
-  problem.sketch_trees = !args.svg.empty();
-  useBundleFile(args.bundle, *scenario.system, bundle, problem);
-
-  PlanResult result = setupAndSolve(*planner, problem, args.time_limit_s, args.max_iterations);
-  Solution& solution = result.solution;
-  std::string verdict = "not solved within the budget";
-  bool valid = false;
-  if (solution.solved) {
-    const ValidationReport report = validateSolution(scenario, solution);
-    valid = report.valid;
-    verdict = report.verdict;
-    solution.statistics["validated"] = report.valid;
+  if (!args.bundle.empty()) {
+    request.bundle = &bundle.emplace(loadBundle(args.bundle, *scenario.system));
+    request.bundle_label = args.bundle;
   }
+  const PlanOutcome outcome = plan(scenario, request);
+  const PlanResult& result = outcome.result;
+  const Solution& solution = result.solution;
+  const bool valid = solution.solved && outcome.validation.valid;
+  const std::string& verdict = outcome.validation.verdict;
   if (!args.out.empty()) saveSolution(solution, args.out);
   if (!args.svg.empty()) {
     SvgDrawing drawing = drawScenario(scenario);

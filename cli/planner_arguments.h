@@ -1,21 +1,14 @@
 #pragma once
-// The options `bboe plan` and `bboe bench` share: a planner's `--param key=value` list and an
-// optional `--bundle` file.
+// What `bboe plan` and `bboe bench` share: a planner's `--param key=value` list.
 
-#include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
-#include "framework/bundle/edge_bundle.h"
-#include "framework/planning/planner.h"
-
 namespace bboe {
 
-// Applies each "key=value" to the planner's declared parameters (InputError otherwise).
-void applyParamAssignments(Planner& planner, const std::vector<std::string>& assignments);
-
-// Loads `path` for the scenario's system into `bundle` and points the problem at it; an empty
-// path keeps the system's default bundle.
-void useBundleFile(const std::string& path, const System& system, std::optional<EdgeBundle>& bundle, PlanningProblem& problem);
+// Each "key=value" as key -> value; InputError for a malformed or repeated key (a repeat would
+// silently keep its last value). The planner checks the keys and values (makePlanner).
+std::map<std::string, std::string> paramAssignments(const std::vector<std::string>& assignments);
 
 }  // namespace bboe

@@ -9,6 +9,7 @@
 #include "experiments/process_runner.h"
 #include "framework/core/input_error.h"
 #include "framework/solution/solution.h"
+#include "strategies/plugins.h"
 
 namespace bboe {
 
@@ -23,9 +24,10 @@ PlanResult planInChildProcess(const Scenario& scenario, const PlannerConfig& con
   const fs::path solution_file = dir / "solution.json";
   writeFileAtomically(scenario_file.string(), scenarioToYaml(scenario));
 
-  std::vector<std::string> argv = {currentExecutable(), "plan", scenario_file.string(), "--planner", config.planner,
-                                   "--seed", std::to_string(spec.seed), "--time-limit", fmt::format("{}", manifest.time_limit_s),
-                                   "--out", solution_file.string()};
+  std::vector<std::string> argv = {currentExecutable()};
+  for (const std::string& plugin : loadedPlugins()) argv.insert(argv.end(), {"--plugin", plugin});
+  argv.insert(argv.end(), {"plan", scenario_file.string(), "--planner", config.planner, "--seed", std::to_string(spec.seed),
+                           "--time-limit", fmt::format("{}", manifest.time_limit_s), "--out", solution_file.string()});
   if (manifest.max_iterations != std::numeric_limits<std::uint64_t>::max()) {
     argv.insert(argv.end(), {"--max-iterations", std::to_string(manifest.max_iterations)});
   }

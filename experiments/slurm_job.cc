@@ -47,6 +47,13 @@ std::string run(const std::string& command) {
   return output;
 }
 
+// " --plugin 'A.so' --plugin 'B.so'": the tasks load the plug-ins the submitting bboe loaded.
+std::string pluginOptions(const SlurmJobOptions& o) {
+  std::string text;
+  for (const std::string& plugin : o.plugins) text += " --plugin " + quoted(plugin);
+  return text;
+}
+
 // `sbatch --parsable` prints "jobid" or "jobid;cluster".
 std::string jobId(const std::string& parsable) { return parsable.substr(0, parsable.find(';')); }
 
@@ -57,14 +64,14 @@ std::string sweepArrayScript(const SlurmJobOptions& o) {
   std::string text = header(o, "bboe-" + o.name, (fs::path(o.out) / "slurm" / "shard-%a.out").string());
   text += fmt::format("#SBATCH --array={}\n#SBATCH --cpus-per-task={}\n", array, o.cpus_per_task);
   text += "# One shard per task; a rerun of a task resumes its shard's database.\n";
-  text += fmt::format("exec {} --threads \"${{SLURM_CPUS_PER_TASK:-1}}\" sweep {} --out {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\"\n",
-                      quoted(o.bboe), quoted(o.manifest), quoted(o.out), o.shards);
+  text += fmt::format("exec {}{} --threads \"${{SLURM_CPUS_PER_TASK:-1}}\" sweep {} --out {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\"\n",
+                      quoted(o.bboe), pluginOptions(o), quoted(o.manifest), quoted(o.out), o.shards);
   return text;
 }
 
 std::string mergeScript(const SlurmJobOptions& o) {
   std::string text = header(o, "bboe-" + o.name + "-merge", (fs::path(o.out) / "slurm" / "merge.out").string());
-  text += fmt::format("exec {} merge {}\n", quoted(o.bboe), quoted(o.out));
+  text += fmt::format("exec {}{} merge {}\n", quoted(o.bboe), pluginOptions(o), quoted(o.out));
   return text;
 }
 

@@ -9,6 +9,7 @@ namespace bboe {
 
 struct SlurmJobOptions {
   std::string bboe;        // absolute path of the bboe executable the tasks run
+  std::vector<std::string> plugins;  // absolute paths the tasks load with --plugin
   std::string manifest;    // absolute
   std::string out;         // absolute results folder
   std::string name;        // the manifest's name, for the job name

@@ -6,7 +6,7 @@ The order, lowest first (README, "Layout"):
   1 systems
   2 the rest of framework/ (world, bundle, planning, ...)
   3 strategies
-  4 experiments
+  4 experiments, api (the public facade, bboe/bboe.h)
   5 cli, python, tests, examples
 
 A file may include, and a target may link, only its own layer or lower ones; with a build
@@ -33,7 +33,9 @@ def layer_of(relative_path):
         return None
     if parts[0] == "framework":
         return 0 if len(parts) > 1 and parts[1] in ("core", "geometry") else 2
-    return {"systems": 1, "strategies": 3, "experiments": 4,
+    if parts[0] == "bboe":  # the facade's own include path ("bboe/bboe.h")
+        return 4
+    return {"systems": 1, "strategies": 3, "experiments": 4, "api": 4,
             "cli": TOP, "python": TOP, "tests": TOP, "examples": TOP}.get(parts[0])
 
 

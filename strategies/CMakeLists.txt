@@ -19,9 +19,10 @@ add_library(bboe_strategies STATIC
   goal_connection/goal_connection.cc
   goal_connection/goal_connected_planner.cc
   register_builtins.cc
+  plugins.cc
 )
 target_link_libraries(bboe_strategies PUBLIC bboe_planning bboe_bundle bboe_world bboe_scenario bboe_systems bboe_solution
-                      bboe_steering)
+                      bboe_steering PRIVATE ${CMAKE_DL_LIBS})
 
 if(BBOE_HAVE_OMPL)
   add_subdirectory(ompl)

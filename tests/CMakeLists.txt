@@ -31,3 +31,13 @@ if(BBOE_BUILD_TESTS)
   add_test(NAME Layers.NothingPointsUpTheOrder
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers_test.py ${PROJECT_BINARY_DIR})
 endif()
+
+# The installed package builds examples/custom_strategy from a clean folder, whose own strategy
+# then solves easy, validated, linked in and through `bboe --plugin`. Not under sanitizers: the
+# example is built without them and could not link their instrumented libraries.
+if(BBOE_BUILD_TESTS AND NOT BBOE_SANITIZE)
+  add_test(NAME Package.ExampleConsumerBuildsAgainstTheInstallAndPlans
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Package.ExampleConsumerBuildsAgainstTheInstallAndPlans PROPERTIES
+                       RUN_SERIAL TRUE TIMEOUT 600 ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+endif()

@@ -5,8 +5,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# The Python module and plug-ins are shared objects built from these libraries.
+# The Python module and plug-ins are shared objects built from these libraries. Nothing of ours
+# is meant to be interposed, so calls within a library stay inlinable as without -fPIC.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -51,6 +53,10 @@ add_subdirectory(api)
 # The command line sits above every library it drives: framework, strategies and experiments.
 add_subdirectory(cli)
 add_subdirectory(tests)
+# Not under sanitizers: /usr/bin/python3 would have to preload their runtimes.
+if(NOT BBOE_SANITIZE AND NOT BBOE_FUZZ)
+  add_subdirectory(python)
+endif()
 if(BBOE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

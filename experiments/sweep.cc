@@ -1,7 +1,5 @@
 #include "experiments/sweep.h"
 
-#include <tbb/parallel_for.h>
-
 #include <chrono>
 #include <filesystem>
 #include <mutex>
@@ -10,6 +8,7 @@
 #include "experiments/sweep_progress.h"
 #include "experiments/trial_plan.h"
 #include "experiments/trial_runner.h"
+#include "framework/core/parallel_for.h"
 #include "framework/core/directories.h"
 #include "framework/scenario/random_scenario.h"
 #include "framework/scenario/scenario.h"
@@ -57,21 +56,19 @@ SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, cons
   std::mutex record_mutex;  // one writer on the connection, one transaction at a time
   const auto start = std::chrono::steady_clock::now();
   // One trial per task: trials take seconds, so scheduling costs nothing and the threads stay busy.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const TrialSpec& spec = pending[i];
-      const TrialOutcome outcome = runTrial(scenarios[spec.scenario_index], manifest.planners[spec.config_index], spec, manifest);
-      std::string solution_file;
-      if (outcome.solution.solved) {
-        // Written (atomically) before the run is committed: a committed run always has its file.
-        solution_file = "solutions/" + trialFileStem(spec.key) + ".json";
-        saveSolution(outcome.solution, (std::filesystem::path(out_dir) / solution_file).string());
-      }
-      const std::lock_guard<std::mutex> lock(record_mutex);
-      db.record(outcome, solution_file);
-      progress.trialFinished(outcome);
+  parallelFor(std::size_t{0}, pending.size(), [&](std::size_t i) {
+    const TrialSpec& spec = pending[i];
+    const TrialOutcome outcome = runTrial(scenarios[spec.scenario_index], manifest.planners[spec.config_index], spec, manifest);
+    std::string solution_file;
+    if (outcome.solution.solved) {
+      // Written (atomically) before the run is committed: a committed run always has its file.
+      solution_file = "solutions/" + trialFileStem(spec.key) + ".json";
+      saveSolution(outcome.solution, (std::filesystem::path(out_dir) / solution_file).string());
     }
-  }, tbb::simple_partitioner());
+    const std::lock_guard<std::mutex> lock(record_mutex);
+    db.record(outcome, solution_file);
+    progress.trialFinished(outcome);
+  }, std::size_t{1});
   db.addTotalTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   progress.finish();
   return {planned.size(), pending.size(), db.solvedCount()};

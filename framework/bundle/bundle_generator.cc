@@ -1,7 +1,6 @@
 #include "framework/bundle/bundle_generator.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "framework/core/parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -101,12 +100,10 @@ BundleColumns generateBundleColumns(const System& system, const BundleGeneration
   const std::size_t n = options.edges;
   const std::size_t chunk_count = (n + kChunkEdges - 1) / kChunkEdges;
   std::vector<GeneratedChunk> chunks(chunk_count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_count), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t chunk = r.begin(); chunk != r.end(); ++chunk) {
-      const std::size_t first = chunk * kChunkEdges;
-      const std::size_t last = std::min(n, first + kChunkEdges);
-      for (std::size_t i = first; i < last; ++i) generateEdge(system, options, i, chunks[chunk]);
-    }
+  parallelFor(std::size_t{0}, chunk_count, [&](std::size_t chunk) {
+    const std::size_t first = chunk * kChunkEdges;
+    const std::size_t last = std::min(n, first + kChunkEdges);
+    for (std::size_t i = first; i < last; ++i) generateEdge(system, options, i, chunks[chunk]);
   });
 
   const auto sd = static_cast<std::size_t>(system.stateDim());
@@ -122,7 +119,7 @@ BundleColumns generateBundleColumns(const System& system, const BundleGeneration
   columns.control.resize(cd * n);
   columns.steps.resize(n);
   columns.trajectory.resize(float_offset[chunk_count]);
-  tbb::parallel_for(std::size_t{0}, chunk_count, [&](std::size_t chunk) {
+  parallelFor(std::size_t{0}, chunk_count, [&](std::size_t chunk) {
     const GeneratedChunk& g = chunks[chunk];
     const std::size_t first = chunk * kChunkEdges;
     for (std::size_t j = 0; j < g.steps.size(); ++j) {

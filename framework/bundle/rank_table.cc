@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include "framework/core/parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +98,7 @@ RankTable::RankTable(const BundleQuery& query, EdgeDirection direction, std::siz
   entries_.resize(static_cast<std::size_t>(cellCount()) * per_cell_);
   tbb::enumerable_thread_specific<BundleQueryWorkspace> workspaces;
   const State origin = State::Zero(3);
-  tbb::parallel_for(0, cellCount(), [&](int cell) {
+  parallelFor(0, cellCount(), [&](int cell) {
     BundleQueryWorkspace& ws = workspaces.local();
     query.beginRanking(origin, cellCentre(cell), 0.0, direction, ws);
     std::uint32_t* out = entries_.data() + static_cast<std::size_t>(cell) * per_cell_;

@@ -18,6 +18,7 @@ option(BBOE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(BBOE_WITH_OMPL "Build the OMPL peers when OMPL is found" ON)
 option(BBOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BBOE_FUZZ "Build the libFuzzer targets (clang; with ASan and UBSan)" OFF)
+option(BBOE_SANITIZE_THREAD "Build with ThreadSanitizer (clang; TBB's headers uninstrumented, docs/sanitizers.md)" OFF)
 
 include(third_party_configs/dependencies.cmake)
 include(third_party_configs/bboe_helpers.cmake)
@@ -30,6 +31,12 @@ if(BBOE_SANITIZE)
   # to derived types by design, which the vptr check reports inside CGAL's own headers.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(BBOE_SANITIZE_THREAD)
+  # Debian's TBB library is not built with TSan; its headers are left out too, so that TSan sees
+  # neither half of TBB's synchronisation (parallelFor states the ordering our code relies on).
+  add_compile_options(-fsanitize=thread -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/third_party_configs/tsan_ignorelist.txt)
+  add_link_options(-fsanitize=thread)
 endif()
 if(BBOE_FUZZ)
   # Coverage for libFuzzer in every library; the targets link the fuzzer's main (tests/fuzz).
@@ -54,7 +61,7 @@ add_subdirectory(api)
 add_subdirectory(cli)
 add_subdirectory(tests)
 # Not under sanitizers: /usr/bin/python3 would have to preload their runtimes.
-if(NOT BBOE_SANITIZE AND NOT BBOE_FUZZ)
+if(NOT BBOE_SANITIZE AND NOT BBOE_SANITIZE_THREAD AND NOT BBOE_FUZZ)
   add_subdirectory(python)
 endif()
 if(BBOE_FUZZ)

@@ -17,5 +17,5 @@ if(BBOE_BUILD_TESTS)
   add_test(NAME Python.PlansValidatesAndReadsResults
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider --import-mode=importlib ${CMAKE_CURRENT_SOURCE_DIR}/bboe_test.py)
   set_tests_properties(Python.PlansValidatesAndReadsResults PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${BBOE_PYTHON_DIR};BBOE_SOURCE_DIR=${PROJECT_SOURCE_DIR};BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache;BBOE_EXECUTABLE=$<TARGET_FILE:bboe>")
+                       LABELS end_to_end ENVIRONMENT "PYTHONPATH=${BBOE_PYTHON_DIR};BBOE_SOURCE_DIR=${PROJECT_SOURCE_DIR};BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache;BBOE_EXECUTABLE=$<TARGET_FILE:bboe>")
 endif()

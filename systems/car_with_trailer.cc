@@ -93,7 +93,9 @@ std::unique_ptr<System> makeCarWithTrailer(const YAML::Node& node, const std::st
 
 SystemEntry carWithTrailerEntry() {
   return {"car_with_trailer", {"car1_v0"}, "car pulling one trailer: state (x, y, yaw0, yaw1), control (v, phi)",
-          embedded::kCarWithTrailerModelYaml, makeCarWithTrailer};
+          embedded::kCarWithTrailerModelYaml, makeCarWithTrailer,
+          // The steering angle is no velocity: a retimed step keeps it.
+          {.in_state = false, .velocities = {{"v", 0, false}}}};
 }
 
 }  // namespace bboe

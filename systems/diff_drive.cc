@@ -93,14 +93,16 @@ SystemEntry diffDriveEntry() {
   return {"diff_drive", {"unicycle1_v0"}, "first-order unicycle: state (x, y, yaw), control (v, w)",
           embedded::kDiffDriveModelYaml, [](const YAML::Node& node, const std::string& source) {
             return makeDiffDrive("diff_drive", node, source);
-          }};
+          },
+          {.in_state = false, .velocities = {{"v", 0, false}, {"w", 1, true}}}};
 }
 
 SystemEntry officialUnicycleEntry() {
   return {"official_unicycle", {}, "the official BBoE unicycle: diff_drive's dynamics, a 0.2 m disc, |v| <= 5, |w| <= pi/2",
           embedded::kOfficialUnicycleModelYaml, [](const YAML::Node& node, const std::string& source) {
             return makeDiffDrive("official_unicycle", node, source);
-          }};
+          },
+          {.in_state = false, .velocities = {{"v", 0, false}, {"w", 1, true}}}};
 }
 
 }  // namespace bboe

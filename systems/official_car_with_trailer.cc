@@ -68,7 +68,7 @@ std::unique_ptr<System> makeOfficialCarWithTrailer(const YAML::Node& node, const
 SystemEntry officialCarWithTrailerEntry() {
   return {"official_car_with_trailer", {},
           "the official BBoE car with trailer: state (x, y, yaw, v, steer, yaw1), control (a, steer_rate), a 0.4 m disc",
-          embedded::kOfficialCarWithTrailerModelYaml, makeOfficialCarWithTrailer};
+          embedded::kOfficialCarWithTrailerModelYaml, makeOfficialCarWithTrailer, {}};
 }
 
 }  // namespace bboe

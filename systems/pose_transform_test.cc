@@ -1,5 +1,6 @@
 // Every system is pose-equivariant: integrating from pose 0 and moving the result to a pose
 // equals integrating from the moved start. The bundle relies on this to reuse its edges.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -39,27 +40,40 @@ Sample randomSample(const System& system, std::mt19937& rng) {
   return s;
 }
 
-class PoseTransformTest : public ::testing::TestWithParam<std::string> {
- protected:
-  std::shared_ptr<const System> system_ = systemRegistry().makeDefault(GetParam());
-  const Pose2 poses_[4] = {{0.0, 0.0, 0.0}, {3.0, -1.5, 0.9}, {-7.25, 2.0, -2.8}, {0.5, 12.0, 3.1}};
-};
+constexpr Pose2 kPoses[4] = {{0.0, 0.0, 0.0}, {3.0, -1.5, 0.9}, {-7.25, 2.0, -2.8}, {0.5, 12.0, 3.1}};
 
-TEST_P(PoseTransformTest, IntegrationCommutesWithTransform) {
+// The contract (systems/system.h): the largest component-wise gap, over random starts and
+// controls, poses and every step of a longest edge, between integrating then transforming and
+// transforming then integrating.
+double equivarianceError(const System& system) {
   std::mt19937 rng(7);
+  double worst = 0.0;
   for (int trial = 0; trial < 5; ++trial) {
-    const Sample sample = randomSample(*system_, rng);
-    for (const Pose2& pose : poses_) {
+    const Sample sample = randomSample(system, rng);
+    for (const Pose2& pose : kPoses) {
       State local = sample.start;
-      State world = system_->transform(sample.start, pose);
-      for (int step = 0; step < system_->maxEdgeSteps(); ++step) {
-        local = system_->step(local, sample.control);
-        world = system_->step(world, sample.control);
-        expectStatesNear(*system_, system_->transform(local, pose), world, 1e-9);
+      State world = system.transform(sample.start, pose);
+      for (int step = 0; step < system.maxEdgeSteps(); ++step) {
+        local = system.step(local, sample.control);
+        world = system.step(world, sample.control);
+        const State placed = system.transform(local, pose);
+        for (int i = 0; i < placed.size(); ++i) {
+          const bool angle = std::find(system.angleIndices().begin(), system.angleIndices().end(), i) != system.angleIndices().end();
+          worst = std::max(worst, std::abs(angle ? angleDifference(placed[i], world[i]) : placed[i] - world[i]));
+        }
       }
     }
   }
+  return worst;
 }
+
+class PoseTransformTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::shared_ptr<const System> system_ = systemRegistry().makeDefault(GetParam());
+  const Pose2 (&poses_)[4] = kPoses;
+};
+
+TEST_P(PoseTransformTest, IntegrationCommutesWithTransform) { EXPECT_LT(equivarianceError(*system_), 1e-9); }
 
 TEST_P(PoseTransformTest, InverseTransformUndoesTransform) {
   std::mt19937 rng(11);
@@ -87,6 +101,60 @@ TEST_P(PoseTransformTest, NonPoseCoordinatesAreInvariant) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSystems, PoseTransformTest, ::testing::ValuesIn(systemRegistry().names()));
+
+// A point mass whose velocity (vx, vy) is in the world frame, driven by a body-frame thrust and
+// turn rate: the natural reading of (x, y, yaw, vx, vy). Placing an edge rotates its path but,
+// by default, not its velocity, so the check above must fail for it; rotating the velocity
+// (rotateNonPose) is what keeps the contract.
+class WorldFrameVelocity final : public System {
+ public:
+  explicit WorldFrameVelocity(bool rotates_velocity) : System(description()), rotates_velocity_(rotates_velocity) {}
+  void derivative(const State& x, const Control& u, State& x_dot) const override {
+    x_dot.resize(5);
+    x_dot << x[3], x[4], u[1], u[0] * std::cos(x[2]), u[0] * std::sin(x[2]);
+  }
+  int nonPoseDim() const override { return 2; }
+  void nonPoseCoordinates(const State& x, double* out) const override {  // the body-frame velocity
+    out[0] = std::cos(x[2]) * x[3] + std::sin(x[2]) * x[4];
+    out[1] = -std::sin(x[2]) * x[3] + std::cos(x[2]) * x[4];
+  }
+  void footprint(const State&, Footprint& out, double) const override { out = Footprint{}; }
+  double boundingRadius() const override { return 0.1; }
+
+ protected:
+  void rotateNonPose(State& x, double yaw) const override {
+    if (!rotates_velocity_) return;
+    const double vx = x[3], vy = x[4];
+    x[3] = std::cos(yaw) * vx - std::sin(yaw) * vy;
+    x[4] = std::sin(yaw) * vx + std::cos(yaw) * vy;
+  }
+  void hashExtraParameters(std::uint64_t&) const override {}
+
+ private:
+  static SystemDescription description() {
+    SystemDescription d;
+    d.name = "world_frame_velocity";
+    d.state_dim = 5;
+    d.control_dim = 2;
+    d.state_bounds = {testing::makeState({-1e9, -1e9, -M_PI, -2, -2}), testing::makeState({1e9, 1e9, M_PI, 2, 2})};
+    d.control_bounds = {testing::makeControl({-1, -1}), testing::makeControl({1, 1})};
+    d.min_edge_steps = 5;
+    d.max_edge_steps = 10;
+    d.angle_indices = {2};
+    d.distance_weights = testing::makeState({1, 1, 1, 1, 1});
+    return d;
+  }
+  bool rotates_velocity_;
+};
+
+TEST(PoseEquivariance, AWorldFrameVelocityModelFailsTheCheckUnlessItRotatesItsVelocity) {
+  EXPECT_GT(equivarianceError(WorldFrameVelocity(false)), 1e-3);
+  EXPECT_LT(equivarianceError(WorldFrameVelocity(true)), 1e-9);
+  const WorldFrameVelocity rotating(true);
+  const State local = testing::makeState({0.3, -0.2, 0.4, 1.0, -0.5});
+  for (const Pose2& pose : kPoses)
+    testing::expectStatesNear(rotating, rotating.inverseTransform(rotating.transform(local, pose), pose), local, 1e-12);
+}
 
 }  // namespace
 }  // namespace bboe

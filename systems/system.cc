@@ -80,6 +80,7 @@ State System::transform(const State& local, const Pose2& pose) const {
   world[0] = pose.x + c * local[0] - s * local[1];
   world[1] = pose.y + s * local[0] + c * local[1];
   for (int a : d_.angle_indices) world[a] = wrapAngle(local[a] + pose.yaw);
+  rotateNonPose(world, pose.yaw);
   return world;
 }
 
@@ -92,6 +93,7 @@ State System::inverseTransform(const State& world, const Pose2& pose) const {
   local[0] = c * dx + s * dy;
   local[1] = -s * dx + c * dy;
   for (int a : d_.angle_indices) local[a] = angleDifference(world[a], pose.yaw);
+  rotateNonPose(local, -pose.yaw);
   return local;
 }
 

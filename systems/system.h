@@ -115,8 +115,16 @@ class System {
   bool stateInBounds(const State& x) const;
   bool controlInBounds(const Control& u) const;
 
-  // Express a state given relative to pose 0 at `pose`: rotate and translate (x, y), and add
-  // the pose's yaw to every angle component. inverseTransform undoes it.
+  // Express a state given relative to pose 0 at `pose`: rotate and translate (x, y), add the
+  // pose's yaw to every angle component, and rotateNonPose the rest. inverseTransform undoes it.
+  //
+  // The pose-equivariance contract, which every system must keep: the state starts with
+  // (x, y, yaw), and integrating from the zero pose and then transforming equals integrating
+  // from the transformed start. A bundle's edges are generated at the zero pose and reused at
+  // every pose through this transform, so a system that breaks it builds wrong bundles whose
+  // plans still validate. Body-frame components (speeds, steering, hitch angles) keep it as
+  // they are; world-frame ones (a velocity (vx, vy)) keep it only by overriding rotateNonPose.
+  // systems/pose_transform_test.cc checks it for every registered system.
   State transform(const State& local, const Pose2& pose) const;
   State inverseTransform(const State& world, const Pose2& pose) const;
   static Pose2 poseOf(const State& x) { return {x[0], x[1], x[2]}; }
@@ -125,6 +133,9 @@ class System {
   std::uint64_t parameterHash() const;
 
  protected:
+  // Rotates the components after the pose that are expressed in the world frame by `yaw`
+  // (transform passes the pose's yaw, inverseTransform its negative); none by default.
+  virtual void rotateNonPose(State& /*x*/, double /*yaw*/) const {}
   // Subclasses hash their own extra parameters into this (FNV-1a over the bytes).
   virtual void hashExtraParameters(std::uint64_t& hash) const = 0;
   static void hashBytes(std::uint64_t& hash, const void* data, std::size_t size);

@@ -23,6 +23,19 @@ namespace bboe {
 // Builds a system from its model YAML; throws InputError(source, key, ...) on bad values.
 using SystemFactory = std::function<std::unique_ptr<System>(const YAML::Node& model, const std::string& source)>;
 
+// Where the smoother (framework/smoothing/velocity_layout.h) finds a system's velocities: control
+// components of a first-order system, or state components of a second-order one driven by
+// accelerations. A system without any is refused by the smoother.
+struct VelocityComponent {
+  std::string name;      // "v", "w"
+  int index = 0;
+  bool angular = false;  // limited by max_angular_acceleration, else by max_acceleration
+};
+struct SmoothingLayout {
+  bool in_state = false;
+  std::vector<VelocityComponent> velocities;
+};
+
 struct SystemEntry {
   std::string name;
   // dynobench's names for this model ("unicycle1_v0"): the same model, integrated as
@@ -31,6 +44,7 @@ struct SystemEntry {
   std::string summary;
   std::string_view default_model_yaml;  // the embedded model file
   SystemFactory factory;
+  SmoothingLayout smoothing;
 };
 
 class SystemRegistry {

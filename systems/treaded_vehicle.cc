@@ -61,7 +61,7 @@ std::unique_ptr<System> makeTreadedVehicle(const YAML::Node& node, const std::st
 
 SystemEntry treadedVehicleEntry() {
   return {"treaded_vehicle", {}, "the official BBoE treaded vehicle: state (x, y, yaw, v_left, v_right), control (a_left, a_right), a 0.4 m disc",
-          embedded::kTreadedVehicleModelYaml, makeTreadedVehicle};
+          embedded::kTreadedVehicleModelYaml, makeTreadedVehicle, {}};
 }
 
 }  // namespace bboe

@@ -51,7 +51,7 @@ std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& 
 
 SystemEntry unicycleEntry() {
   return {"unicycle", {"unicycle2_v0"}, "second-order unicycle: state (x, y, yaw, v, w), control (a, alpha)",
-          embedded::kUnicycleModelYaml, makeUnicycle};
+          embedded::kUnicycleModelYaml, makeUnicycle, {.in_state = true, .velocities = {{"v", 3, false}, {"w", 4, true}}}};
 }
 
 }  // namespace bboe

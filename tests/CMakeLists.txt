@@ -4,10 +4,12 @@ if(BBOE_BUILD_TESTS)
 
   bboe_add_gtest(sweep_end_to_end_test
     SOURCES sweep_end_to_end_test.cc
-    LIBS bboe_test_child_process SQLite::SQLite3 fmt::fmt)
+    LIBS bboe_test_child_process SQLite::SQLite3 fmt::fmt
+    LABELS end_to_end)
   bboe_add_gtest(cli_end_to_end_test
     SOURCES cli_end_to_end_test.cc
-    LIBS bboe_test_child_process)
+    LIBS bboe_test_child_process
+    LABELS end_to_end)
 
   foreach(test sweep_end_to_end_test cli_end_to_end_test)
     target_compile_definitions(${test} PRIVATE BBOE_EXECUTABLE="$<TARGET_FILE:bboe>")
@@ -22,7 +24,7 @@ if(BBOE_BUILD_TESTS)
   add_test(NAME Slurm.ShardedSweepsMergeToTheLocalResults
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.py $<TARGET_FILE:bboe> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Slurm.ShardedSweepsMergeToTheLocalResults PROPERTIES
-                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900 LABELS end_to_end
                        ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
 
@@ -39,5 +41,5 @@ if(BBOE_BUILD_TESTS AND NOT BBOE_SANITIZE)
   add_test(NAME Package.ExampleConsumerBuildsAgainstTheInstallAndPlans
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Package.ExampleConsumerBuildsAgainstTheInstallAndPlans PROPERTIES
-                       RUN_SERIAL TRUE TIMEOUT 600 ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+                       RUN_SERIAL TRUE TIMEOUT 600 LABELS end_to_end ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()

@@ -1,16 +1,17 @@
-# bboe_add_gtest(NAME SOURCES... LIBS ...): one test executable whose tests ctest lists one by one.
+# bboe_add_gtest(NAME SOURCES... LIBS ... [LABELS ...]): one test executable whose tests ctest
+# lists one by one (labels select them: ctest -L end_to_end).
 function(bboe_add_gtest name)
   if(NOT BBOE_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE BBOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BBOE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # Tests share one bundle cache inside the build tree, never the user's.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+                       PROPERTIES ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache" LABELS "${ARG_LABELS}")
 endfunction()
 
 # bboe_add_benchmark(NAME SOURCES... LIBS ...)

@@ -5,35 +5,28 @@
 #include <utility>
 
 #include "framework/core/input_error.h"
+#include "systems/system_registry.h"
 
 namespace bboe {
 
 namespace {
-
-VelocityChannel channel(std::string name, int index, const double lower, const double upper, double max_acc) {
-  return {std::move(name), index, lower, upper, max_acc};
-}
 
 int stepCount(const Segment& segment, double dt) { return static_cast<int>(std::lround(segment.duration / dt)); }
 
 }  // namespace
 
 VelocityLayout velocityLayout(const System& system) {
+  const SystemEntry* entry = systemRegistry().find(system.name());
+  if (entry == nullptr || entry->smoothing.velocities.empty()) {
+    throw InputError(system.name(), "system", "the smoother does not know where this system's velocities are (SystemEntry::smoothing)");
+  }
   const SystemDescription& d = system.description();
-  const ControlBounds& u = system.controlBounds();
-  const StateBounds& x = system.stateBounds();
   VelocityLayout layout;
-  if (system.name() == "diff_drive" || system.name() == "unicycle1_v0" || system.name() == "official_unicycle") {
-    layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration),
-                       channel("w", 1, u.lower[1], u.upper[1], d.max_angular_acceleration)};
-  } else if (system.name() == "car_with_trailer" || system.name() == "car1_v0") {
-    layout.channels = {channel("v", 0, u.lower[0], u.upper[0], d.max_acceleration)};
-  } else if (system.name() == "unicycle" || system.name() == "unicycle2_v0") {
-    layout.in_state = true;
-    layout.channels = {channel("v", 3, x.lower[3], x.upper[3], d.max_acceleration),
-                       channel("w", 4, x.lower[4], x.upper[4], d.max_angular_acceleration)};
-  } else {
-    throw InputError(system.name(), "system", "the smoother knows diff_drive, official_unicycle, unicycle and car_with_trailer only");
+  layout.in_state = entry->smoothing.in_state;
+  for (const VelocityComponent& v : entry->smoothing.velocities) {
+    const double lower = layout.in_state ? system.stateBounds().lower[v.index] : system.controlBounds().lower[v.index];
+    const double upper = layout.in_state ? system.stateBounds().upper[v.index] : system.controlBounds().upper[v.index];
+    layout.channels.push_back({v.name, v.index, lower, upper, v.angular ? d.max_angular_acceleration : d.max_acceleration});
   }
   return layout;
 }

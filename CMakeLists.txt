@@ -67,6 +67,9 @@ endif()
 if(BBOE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+if(BBOE_SANITIZE_THREAD AND BBOE_BUILD_TESTS)
+  add_subdirectory(tests/tsan)
+endif()
 
 # The installed library, bboe::bboe (third_party_configs/bboe_package.cmake): the facade and
 # every layer below it. The executable is `bboe`, so the library target is bboe_library.

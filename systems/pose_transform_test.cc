@@ -56,11 +56,7 @@ double equivarianceError(const System& system) {
       for (int step = 0; step < system.maxEdgeSteps(); ++step) {
         local = system.step(local, sample.control);
         world = system.step(world, sample.control);
-        const State placed = system.transform(local, pose);
-        for (int i = 0; i < placed.size(); ++i) {
-          const bool angle = std::find(system.angleIndices().begin(), system.angleIndices().end(), i) != system.angleIndices().end();
-          worst = std::max(worst, std::abs(angle ? angleDifference(placed[i], world[i]) : placed[i] - world[i]));
-        }
+        worst = std::max(worst, testing::stateDelta(system, system.transform(local, pose), world).cwiseAbs().maxCoeff());
       }
     }
   }
@@ -70,7 +66,6 @@ double equivarianceError(const System& system) {
 class PoseTransformTest : public ::testing::TestWithParam<std::string> {
  protected:
   std::shared_ptr<const System> system_ = systemRegistry().makeDefault(GetParam());
-  const Pose2 (&poses_)[4] = kPoses;
 };
 
 TEST_P(PoseTransformTest, IntegrationCommutesWithTransform) { EXPECT_LT(equivarianceError(*system_), 1e-9); }
@@ -82,7 +77,7 @@ TEST_P(PoseTransformTest, InverseTransformUndoesTransform) {
     local[0] = 4.0 * trial - 3.0;
     local[1] = 1.5 - trial;
     local[2] = -3.0 + 1.4 * trial;
-    for (const Pose2& pose : poses_) {
+    for (const Pose2& pose : kPoses) {
       expectStatesNear(*system_, system_->inverseTransform(system_->transform(local, pose), pose), local, 1e-12);
     }
   }
@@ -94,7 +89,7 @@ TEST_P(PoseTransformTest, NonPoseCoordinatesAreInvariant) {
   double local[kMaxStateDim];
   double world[kMaxStateDim];
   system_->nonPoseCoordinates(sample.start, local);
-  for (const Pose2& pose : poses_) {
+  for (const Pose2& pose : kPoses) {
     system_->nonPoseCoordinates(system_->transform(sample.start, pose), world);
     for (int i = 0; i < system_->nonPoseDim(); ++i) EXPECT_NEAR(world[i], local[i], 1e-12);
   }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include "framework/core/input_error.h"
@@ -77,10 +78,8 @@ const SystemEntry* SystemRegistry::find(const std::string& name_or_alias) const 
 
 const SystemEntry& SystemRegistry::require(const std::string& name_or_alias) const {
   if (const SystemEntry* entry = find(name_or_alias)) return *entry;
-  std::string known;
-  for (const SystemEntry& entry : entries_) known += (known.empty() ? "" : ", ") + entry.name;
   // Only command-line options name systems outside a file (scenarios check theirs themselves).
-  throw InputError("--system", "system", fmt::format("unknown system '{}' (known: {})", name_or_alias, known));
+  throw InputError("--system", "system", fmt::format("unknown system '{}' (known: {})", name_or_alias, fmt::join(names(), ", ")));
 }
 
 std::shared_ptr<const System> SystemRegistry::makeDefault(const std::string& name_or_alias) const {

@@ -52,10 +52,16 @@ inline double arcErrorBound(double t, double h, double v, double w) {
 }
 
 // Component-wise comparison; angle components compare by their shortest difference.
-inline void expectStatesNear(const System& system, const State& actual, const State& expected, double tolerance) {
-  ASSERT_EQ(actual.size(), expected.size());
+// actual - expected, with angle components wrapped to (-pi, pi].
+inline State stateDelta(const System& system, const State& actual, const State& expected) {
   State delta = actual - expected;
   for (int a : system.angleIndices()) delta[a] = angleDifference(actual[a], expected[a]);
+  return delta;
+}
+
+inline void expectStatesNear(const System& system, const State& actual, const State& expected, double tolerance) {
+  ASSERT_EQ(actual.size(), expected.size());
+  const State delta = stateDelta(system, actual, expected);
   for (int i = 0; i < delta.size(); ++i) {
     EXPECT_NEAR(delta[i], 0.0, tolerance) << "component " << i << ": actual " << actual.transpose()
                                           << ", expected " << expected.transpose();

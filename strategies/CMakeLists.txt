@@ -33,10 +33,6 @@ bboe_add_gtest(bboe_edge_selection_test
   SOURCES selection/edge_selection_test.cc
   LIBS bboe_strategies)
 
-bboe_add_gtest(bboe_registries_test
-  SOURCES registries_test.cc
-  LIBS bboe_strategies bboe_validation)
-
 bboe_add_gtest(bboe_planners_test
   SOURCES planners_test.cc
   LIBS bboe_strategies bboe_validation)

@@ -11,6 +11,11 @@ if(BBOE_BUILD_TESTS)
     LIBS bboe_test_child_process
     LABELS end_to_end)
 
+  # The registries extended with the example plug-in's strategy and planner, linked in.
+  bboe_add_gtest(bboe_registries_test
+    SOURCES registries_test.cc ${PROJECT_SOURCE_DIR}/examples/custom_strategy/best_few.cc
+    LIBS bboe_strategies bboe_validation)
+
   foreach(test sweep_end_to_end_test cli_end_to_end_test)
     target_compile_definitions(${test} PRIVATE BBOE_EXECUTABLE="$<TARGET_FILE:bboe>")
     add_dependencies(${test} bboe)

@@ -11,7 +11,6 @@
 #include "cli/planner_arguments.h"
 #include "framework/bundle/bundle_identity_check.h"
 #include "framework/core/input_error.h"
-#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "framework/validation/validator.h"
 

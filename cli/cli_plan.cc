@@ -7,9 +7,7 @@
 #include "cli/planner_arguments.h"
 #include "framework/core/input_error.h"
 #include "framework/drawing/scenario_drawing.h"
-#include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
-#include "framework/validation/validator.h"
 
 namespace bboe {
 namespace {

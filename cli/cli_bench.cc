@@ -12,7 +12,6 @@
 #include "framework/bundle/bundle_identity_check.h"
 #include "framework/core/input_error.h"
 #include "framework/scenario/scenario.h"
-#include "framework/validation/validator.h"
 
 namespace bboe {
 namespace {
@@ -48,16 +47,12 @@ std::vector<std::string> paramsFor(const std::string& planner, const std::vector
   return mine;
 }
 
-std::unique_ptr<Planner> makeConfigured(const std::string& name, const BenchArguments& args) {
-  return makePlanner(name, paramAssignments(paramsFor(name, args.params)));
-}
-
 int runBench(const BenchArguments& args, const CliContext& ctx) {
   std::vector<Scenario> scenarios;
   for (const std::string& path : args.scenarios) scenarios.push_back(loadScenario(path, *ctx.systems));
   // Bad names, or parameters unknown or doing nothing for a scenario's system: exit 2 before any run.
   for (const std::string& name : args.planners) {
-    const std::unique_ptr<Planner> planner = makeConfigured(name, args);
+    const std::unique_ptr<Planner> planner = makePlanner(name, paramAssignments(paramsFor(name, args.params)));
     for (const Scenario& scenario : scenarios) planner->checkParams(*scenario.system);
   }
   // The bundle is read (and checked against every scenario's system) before anything is printed.
@@ -70,20 +65,19 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
              "nn | selection | propagation | collision | rank-0 failures | max setup (s) |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& scenario : scenarios) {
-    PlanningProblem problem;
-    problem.scenario = &scenario;
-    if (bundle) {
-      problem.bundle = &*bundle;
-      problem.bundle_label = args.bundle;
-    }
     for (const std::string& name : args.planners) {
+      PlanRequest request{.planner = name, .params = paramAssignments(paramsFor(name, args.params)), .time_limit_s = args.time_limit_s};
+      if (bundle) {
+        request.bundle = &*bundle;
+        request.bundle_label = args.bundle;
+      }
       std::vector<double> times, costs, iterations, setups;
       PhaseTimes phases;
       double planning = 0.0, all_iterations = 0.0, rank0_tries = 0.0, rank0_failures = 0.0;
       for (int seed = 1; seed <= args.seeds; ++seed) {
-        std::unique_ptr<Planner> planner = makeConfigured(name, args);
-        problem.seed = static_cast<std::uint64_t>(seed);
-        const PlanResult r = setupAndSolve(*planner, problem, args.time_limit_s);
+        request.seed = static_cast<std::uint64_t>(seed);
+        const PlanOutcome outcome = plan(scenario, request);
+        const PlanResult& r = outcome.result;
         const PlannerStatistics& st = r.statistics;
         planning += r.solution.time_s;
         all_iterations += static_cast<double>(st.iterations);
@@ -95,7 +89,7 @@ int runBench(const BenchArguments& args, const CliContext& ctx) {
         phases.selection_s += st.phases.selection_s;
         phases.propagation_s += st.phases.propagation_s;
         phases.collision_s += st.phases.collision_s;
-        if (r.solution.solved && validateSolution(scenario, r.solution).valid) {
+        if (r.solution.solved && outcome.validation.valid) {
           times.push_back(st.time_to_first_solution_s);
           costs.push_back(r.solution.cost);
         }

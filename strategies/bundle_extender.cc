@@ -51,9 +51,9 @@ class BundleCandidates final : public EdgeCandidates {
       : query_(query), ws_(ws), table_(table), role_slot_(role_slot), stats_(stats), try_edge_(try_edge) {}
 
   int size() const override { return static_cast<int>(query_.candidateCount(ws_)); }
-  Candidate ranked(int k) override {
+  Candidate ranked(int k, int stride) override {
     PhaseTimer t(stats_.phases.selection_s);
-    const RankedCandidate c = query_.rank(static_cast<std::size_t>(k), ws_);
+    const RankedCandidate c = query_.rank(static_cast<std::size_t>(k), ws_, static_cast<std::size_t>(stride));
     last_rank_ = k;
     return {c.edge, c.squared_distance};
   }

@@ -145,9 +145,10 @@ void BM_BiasedQuery(benchmark::State& state) {
     query.beginRanking(x, target, 0.0, EdgeDirection::kForward, ws);
     benchmark::DoNotOptimize(query.rank(0, ws));
     const std::size_t skip = bundle.size() / kM;
-    if (kAsked == AskedRanks::kFirstSkip) benchmark::DoNotOptimize(query.rank(skip, ws));
+    // The stride as beta_biased passes it, so that the first skip rank gathers them all.
+    if (kAsked == AskedRanks::kFirstSkip) benchmark::DoNotOptimize(query.rank(skip, ws, skip));
     if (kAsked == AskedRanks::kAllSkips) {
-      for (std::size_t k = skip; k < bundle.size(); k += skip) benchmark::DoNotOptimize(query.rank(k, ws));
+      for (std::size_t k = skip; k < bundle.size(); k += skip) benchmark::DoNotOptimize(query.rank(k, ws, skip));
     }
   }
   state.counters["bytes_per_edge"] = static_cast<double>(bundle.memoryBytes()) / static_cast<double>(bundle.size());

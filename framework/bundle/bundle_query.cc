@@ -89,12 +89,12 @@ void BundleQuery::computeAllDistances(BundleQueryWorkspace& ws) const {
   ws.distances_ready = true;
 }
 
-RankedCandidate BundleQuery::rank(std::size_t k, BundleQueryWorkspace& ws) const {
+RankedCandidate BundleQuery::rank(std::size_t k, BundleQueryWorkspace& ws, std::size_t stride) const {
   if (k == 0 && !ws.distances_ready) {
     if (auto best = indexedRankZero(ws)) return *best;
   }
   computeAllDistances(ws);
-  return ws.ranked.rank(k);
+  return ws.ranked.rank(k, stride);
 }
 
 RankedCandidate BundleQuery::at(std::size_t i, const BundleQueryWorkspace& ws) const {

@@ -64,7 +64,8 @@ class BundleQuery {
   std::size_t candidateCount(const BundleQueryWorkspace& ws) const {
     return ws.every_edge ? bundle_->size() - (ws.excluded ? ws.excluded->size() : 0) : ws.near.size();
   }
-  RankedCandidate rank(std::size_t k, BundleQueryWorkspace& ws) const;
+  // `stride` > 0: ranks k + stride, k + 2 stride, ... may be asked next (RankedEdges::rank).
+  RankedCandidate rank(std::size_t k, BundleQueryWorkspace& ws, std::size_t stride = 0) const;
   // The target in the node's frame (angles wrapped), as the ranking sees it.
   const State& localTarget(const BundleQueryWorkspace& ws) const { return ws.local_target; }
   // The i-th candidate in edge order, with its distance.

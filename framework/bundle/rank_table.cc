@@ -102,7 +102,7 @@ RankTable::RankTable(const BundleQuery& query, EdgeDirection direction, std::siz
     BundleQueryWorkspace& ws = workspaces.local();
     query.beginRanking(origin, cellCentre(cell), 0.0, direction, ws);
     std::uint32_t* out = entries_.data() + static_cast<std::size_t>(cell) * per_cell_;
-    for (std::size_t j = 0; j < per_cell_; ++j) out[j] = query.rank(j * skip_, ws).edge;
+    for (std::size_t j = 0; j < per_cell_; ++j) out[j] = query.rank(j * skip_, ws, skip_).edge;
   });
 }
 

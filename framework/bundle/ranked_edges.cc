@@ -10,20 +10,22 @@ namespace bboe {
 namespace {
 
 constexpr int kBucketBits = 12;
+constexpr std::size_t kBuckets = std::size_t{1} << kBucketBits;
+constexpr std::uint32_t kNotGathered = ~std::uint32_t{0};
+
+std::uint32_t floatBits(double squared_distance) { return std::bit_cast<std::uint32_t>(static_cast<float>(squared_distance)); }
+std::uint64_t keyOf(std::uint32_t bits, std::size_t position) { return (static_cast<std::uint64_t>(bits) << 32) | position; }
 
 }  // namespace
 
-std::uint64_t rankingKey(double squared_distance, std::uint32_t position) {
-  const auto distance_bits = std::bit_cast<std::uint32_t>(static_cast<float>(squared_distance));
-  return (static_cast<std::uint64_t>(distance_bits) << 32) | position;
-}
+std::uint64_t rankingKey(double squared_distance, std::uint32_t position) { return keyOf(floatBits(squared_distance), position); }
 
-// AVX2 where the processor has it: the key pass runs over every near edge.
+// AVX2 where the processor has it: this pass runs over every near edge.
 BBOE_AVX2_CLONES void RankedEdges::assign(const double* squared_distances, const std::uint32_t* edges, std::size_t count) {
   distances_ = squared_distances;
   edges_ = edges;
   count_ = count;
-  // Equal keys fall to the lower position, so positions must follow edge order.
+  // Equal distances fall to the lower position, so positions must follow edge order.
   if (edges && !std::is_sorted(edges, edges + count)) {
     std::vector<std::size_t> order(count);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -37,64 +39,94 @@ BBOE_AVX2_CLONES void RankedEdges::assign(const double* squared_distances, const
     distances_ = sorted_distances_.data();
     edges_ = sorted_edges_.data();
   }
-  keys_.resize(count);
-  std::uint64_t smallest = ~std::uint64_t{0};
-  std::uint64_t largest = 0;
+  float_bits_.resize(count);
+  std::uint32_t smallest = ~std::uint32_t{0};
+  std::uint32_t largest = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::uint64_t key = rankingKey(distances_[i], static_cast<std::uint32_t>(i));
-    keys_[i] = key;
-    smallest = std::min(smallest, key);
-    largest = std::max(largest, key);
+    const std::uint32_t bits = floatBits(distances_[i]);
+    float_bits_[i] = bits;
+    smallest = std::min(smallest, bits);
+    largest = std::max(largest, bits);
   }
-  smallest_bits_ = static_cast<std::uint32_t>(smallest >> 32);
-  largest_bits_ = static_cast<std::uint32_t>(largest >> 32);
-  placed_.clear();
-  bucketed_ = false;
+  smallest_bits_ = smallest;
+  largest_bits_ = largest;
+  const auto first_smallest = std::find(float_bits_.begin(), float_bits_.end(), smallest);
+  rank_zero_key_ = keyOf(smallest, static_cast<std::size_t>(first_smallest - float_bits_.begin()));
+  for (const std::uint32_t b : gathered_buckets_) gathered_at_[b] = kNotGathered;
+  gathered_buckets_.clear();
+  gathered_.clear();
+  counted_ = false;
   fully_sorted_ = false;
-  if (count > 0) {
-    std::swap(keys_[0], keys_[smallest & 0xFFFFFFFFu]);  // rank 0 in place: every other key is larger
-    placed_.push_back(0);
-  }
 }
 
-RankedCandidate RankedEdges::rank(std::size_t k) {
-  if (fully_sorted_) return candidateOf(keys_[k]);
-  const auto after = std::lower_bound(placed_.begin(), placed_.end(), k);
-  if (after != placed_.end() && *after == k) return candidateOf(keys_[k]);
-  if (!bucketed_) {
-    distributeIntoBuckets();
-    return rank(k);
-  }
-  // Keys between the placed ranks around k, inside k's bucket, hold exactly those ranks.
-  const auto bucket = std::upper_bound(bucket_start_.begin(), bucket_start_.end(), static_cast<std::uint32_t>(k)) - 1;
-  const std::size_t lo = std::max<std::size_t>(*bucket, after == placed_.begin() ? 0 : *(after - 1) + 1);
-  const std::size_t hi = std::min<std::size_t>(*(bucket + 1), after == placed_.end() ? count_ : *after);
-  std::nth_element(keys_.begin() + static_cast<std::ptrdiff_t>(lo), keys_.begin() + static_cast<std::ptrdiff_t>(k),
-                   keys_.begin() + static_cast<std::ptrdiff_t>(hi));
-  placed_.insert(after, k);
-  return candidateOf(keys_[k]);
+RankedCandidate RankedEdges::rank(std::size_t k, std::size_t stride) {
+  if (fully_sorted_) return candidateOf(all_sorted_[k]);
+  if (k == 0) return candidateOf(rank_zero_key_);
+  if (!counted_) countIntoBuckets();
+  const auto bucket = static_cast<std::size_t>(
+      std::upper_bound(bucket_start_.begin(), bucket_start_.end(), static_cast<std::uint32_t>(k)) - bucket_start_.begin() - 1);
+  if (gathered_at_[bucket] == kNotGathered) gatherBuckets(k, stride);
+  return candidateOf(gathered_[gathered_at_[bucket] + (k - bucket_start_[bucket])]);
 }
 
-void RankedEdges::distributeIntoBuckets() {
-  // Buckets split the span of the keys' float bits evenly, so they follow the distances
-  // actually present, however narrow their range.
-  int shift = 0;
-  while (((largest_bits_ - smallest_bits_) >> shift) >= (1u << kBucketBits)) ++shift;
-  const auto bucketOf = [this, shift](std::uint64_t key) { return (static_cast<std::uint32_t>(key >> 32) - smallest_bits_) >> shift; };
-  bucket_start_.assign((std::size_t{1} << kBucketBits) + 1, 0);
-  for (const std::uint64_t key : keys_) ++bucket_start_[bucketOf(key) + 1];
-  for (std::size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
-  bucket_next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  scratch_.resize(count_);
-  for (const std::uint64_t key : keys_) scratch_[bucket_next_[bucketOf(key)]++] = key;
-  keys_.swap(scratch_);
-  placed_.clear();
-  bucketed_ = true;
+void RankedEdges::countIntoBuckets() {
+  // Buckets split the span of the float bits evenly, so they follow the distances actually
+  // present, however narrow their range.
+  bucket_shift_ = 0;
+  while (((largest_bits_ - smallest_bits_) >> bucket_shift_) >= kBuckets) ++bucket_shift_;
+  bucket_start_.assign(kBuckets + 1, 0);
+  // Locals, so that the counts' stores need not be assumed to alias the bits or the span.
+  std::uint32_t* counts = bucket_start_.data() + 1;
+  const std::uint32_t* bits = float_bits_.data();
+  const std::uint32_t smallest = smallest_bits_;
+  const int shift = bucket_shift_;
+  for (std::size_t i = 0; i < count_; ++i) ++counts[(bits[i] - smallest) >> shift];
+  std::partial_sum(bucket_start_.begin(), bucket_start_.end(), bucket_start_.begin());
+  if (gathered_at_.size() != kBuckets) {
+    gathered_at_.assign(kBuckets, kNotGathered);
+    fill_.assign(kBuckets, 0);
+  }
+  counted_ = true;
+}
+
+void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
+  std::uint64_t wanted[kBuckets / 64] = {};
+  const std::size_t first_new = gathered_buckets_.size();
+  std::size_t end = gathered_.size();
+  auto bucket = bucket_start_.begin();
+  for (std::size_t r = k; r < count_; r += stride) {
+    bucket = std::upper_bound(bucket, bucket_start_.end(), static_cast<std::uint32_t>(r)) - 1;
+    const auto b = static_cast<std::size_t>(bucket - bucket_start_.begin());
+    if (gathered_at_[b] == kNotGathered) {
+      gathered_at_[b] = static_cast<std::uint32_t>(end);
+      fill_[b] = static_cast<std::uint32_t>(end);
+      end += bucket_start_[b + 1] - bucket_start_[b];
+      gathered_buckets_.push_back(static_cast<std::uint32_t>(b));
+      wanted[b / 64] |= std::uint64_t{1} << (b % 64);
+    }
+    if (stride == 0) break;
+  }
+  gathered_.resize(end);
+  const std::uint32_t* bits = float_bits_.data();
+  const std::uint32_t smallest = smallest_bits_;
+  const int shift = bucket_shift_;
+  std::uint64_t* gathered = gathered_.data();
+  std::uint32_t* fill = fill_.data();
+  for (std::size_t i = 0; i < count_; ++i) {
+    const std::uint32_t b = (bits[i] - smallest) >> shift;
+    if ((wanted[b / 64] >> (b % 64)) & 1u) gathered[fill[b]++] = keyOf(bits[i], i);
+  }
+  for (std::size_t j = first_new; j < gathered_buckets_.size(); ++j) {
+    const std::uint32_t b = gathered_buckets_[j];
+    std::sort(gathered_.begin() + gathered_at_[b], gathered_.begin() + fill_[b]);
+  }
 }
 
 void RankedEdges::sortAll() {
   if (fully_sorted_) return;
-  std::sort(keys_.begin(), keys_.end());
+  all_sorted_.resize(count_);
+  for (std::size_t i = 0; i < count_; ++i) all_sorted_[i] = keyOf(float_bits_[i], i);
+  std::sort(all_sorted_.begin(), all_sorted_.end());
   fully_sorted_ = true;
 }
 

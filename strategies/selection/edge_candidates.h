@@ -20,8 +20,10 @@ class EdgeCandidates {
  public:
   virtual ~EdgeCandidates() = default;
   virtual int size() const = 0;
-  // The candidate of rank k (0: ends closest to the target), 0 <= k < size().
-  virtual Candidate ranked(int k) = 0;
+  // The candidate of rank k (0: ends closest to the target), 0 <= k < size(). `stride` > 0
+  // says ranks k + stride, k + 2 stride, ... may be asked next, so that the ranking can find
+  // them in the same pass.
+  virtual Candidate ranked(int k, int stride = 0) = 0;
   // The i-th near edge in no particular order, 0 <= i < size().
   virtual Candidate at(int i) const = 0;
   // beta_biased's skip ranks read from a rank table, best first, when the extender has one for

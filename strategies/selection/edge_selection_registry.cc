@@ -78,7 +78,7 @@ std::optional<Expansion> bestValidOf(EdgeCandidates& candidates, const std::vect
 
 std::optional<Expansion> firstValidOfRanks(EdgeCandidates& candidates, int first, int skip) {
   for (int rank = first; rank < candidates.size(); rank += skip) {
-    if (auto e = candidates.tryEdge(candidates.ranked(rank).edge)) return e;
+    if (auto e = candidates.tryEdge(candidates.ranked(rank, skip).edge)) return e;
   }
   return std::nullopt;
 }

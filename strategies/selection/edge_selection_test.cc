@@ -18,7 +18,7 @@ class FakeCandidates final : public EdgeCandidates {
     std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return distances_[a] < distances_[b]; });
   }
   int size() const override { return static_cast<int>(distances_.size()); }
-  Candidate ranked(int k) override { return at(order_[k]); }
+  Candidate ranked(int k, int) override { return at(order_[k]); }
   Candidate at(int i) const override { return {static_cast<std::uint32_t>(i), distances_[i]}; }
   std::optional<Expansion> tryEdge(std::uint32_t p) override {
     tried.push_back(static_cast<int>(p));

@@ -109,9 +109,10 @@ std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace
   const PoseRankIndex* index =
       ws.direction == EdgeDirection::kForward ? bundle_->forwardRankIndex() : bundle_->backwardRankIndex();
   if (index == nullptr || !ws.every_edge) return std::nullopt;
-  // A few neighbours per yaw image, so that ties after rounding to float are seen.
+  // Two neighbours per yaw image: the second proves the first's float is the smallest, or
+  // (a tie after rounding, rare) sends the query to the full pass. Four cost 30 % more.
   // Excluded edges are found and dropped like any other, so the query asks for that many more.
-  constexpr std::size_t kNeighbours = 4;
+  constexpr std::size_t kNeighbours = 2;
   const std::size_t excluded = ws.excluded ? ws.excluded->size() : 0;
   // nanoflann's k-nearest result set inserts in order, O(k^2): past a few dozen excluded edges
   // (Db-RRT's and skip_tried's nodes that have tried thousands) one linear pass over the

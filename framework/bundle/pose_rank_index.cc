@@ -8,6 +8,13 @@
 
 namespace bboe {
 
+namespace {
+// Leaves of 24 points query 10k-edge bundles in 2.1 us against 3.0 us at 4 and 2.4 us at 10
+// (BM_BiasedQueryRankZero; the targets are often outside the cloud of edge ends, where a
+// tree prunes little and short leaf loops win).
+constexpr std::size_t kLeafSize = 24;
+}  // namespace
+
 struct PoseRankIndex::Tree {
   struct Points {
     const std::vector<double>* points;
@@ -20,7 +27,7 @@ struct PoseRankIndex::Tree {
   };
   using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 3, std::uint32_t>;
 
-  explicit Tree(const std::vector<double>* p) : points{p}, kd_tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+  explicit Tree(const std::vector<double>* p) : points{p}, kd_tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize)) {
     kd_tree.buildIndex();
   }
   Points points;
@@ -38,8 +45,8 @@ PoseRankIndex::PoseRankIndex(const double* const columns[3], std::size_t count, 
 PoseRankIndex::~PoseRankIndex() = default;
 
 std::size_t PoseRankIndex::memoryBytes() const {
-  // Points, the tree's index permutation and about one node per 5 points (leaves of up to 10).
-  return points_.capacity() * sizeof(double) + size() * (sizeof(std::uint32_t) + 16);
+  // Points, the tree's index permutation and about one node per 12 points (leaves of up to 24).
+  return points_.capacity() * sizeof(double) + size() * sizeof(std::uint32_t) + size() / 12 * 80;
 }
 
 void PoseRankIndex::nearest(const double target[3], std::size_t k, std::vector<PoseIndexMatch>& out, double& bound) const {

@@ -90,7 +90,7 @@ void RankedEdges::countIntoBuckets() {
 }
 
 void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
-  std::uint64_t wanted[kBuckets / 64] = {};
+  std::uint8_t wanted[kBuckets] = {};
   const std::size_t first_new = gathered_buckets_.size();
   std::size_t end = gathered_.size();
   auto bucket = bucket_start_.begin();
@@ -102,7 +102,7 @@ void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
       fill_[b] = static_cast<std::uint32_t>(end);
       end += bucket_start_[b + 1] - bucket_start_[b];
       gathered_buckets_.push_back(static_cast<std::uint32_t>(b));
-      wanted[b / 64] |= std::uint64_t{1} << (b % 64);
+      wanted[b] = 1;
     }
     if (stride == 0) break;
   }
@@ -114,7 +114,7 @@ void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
   std::uint32_t* fill = fill_.data();
   for (std::size_t i = 0; i < count_; ++i) {
     const std::uint32_t b = (bits[i] - smallest) >> shift;
-    if ((wanted[b / 64] >> (b % 64)) & 1u) gathered[fill[b]++] = keyOf(bits[i], i);
+    if (wanted[b]) gathered[fill[b]++] = keyOf(bits[i], i);
   }
   for (std::size_t j = first_new; j < gathered_buckets_.size(); ++j) {
     const std::uint32_t b = gathered_buckets_[j];

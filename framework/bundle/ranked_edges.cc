@@ -3,6 +3,9 @@
 #include "framework/core/target_clones.h"
 
 #include <algorithm>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <bit>
 #include <numeric>
 
@@ -80,7 +83,15 @@ void RankedEdges::countIntoBuckets() {
   const std::uint32_t* bits = float_bits_.data();
   const std::uint32_t smallest = smallest_bits_;
   const int shift = bucket_shift_;
-  for (std::size_t i = 0; i < count_; ++i) ++counts[(bits[i] - smallest) >> shift];
+  // Two interleaved counts: neighbours that share a bucket do not wait on each other's store.
+  std::uint32_t odd[kBuckets] = {};
+  std::size_t i = 0;
+  for (; i + 2 <= count_; i += 2) {
+    ++counts[(bits[i] - smallest) >> shift];
+    ++odd[(bits[i + 1] - smallest) >> shift];
+  }
+  if (i < count_) ++counts[(bits[i] - smallest) >> shift];
+  for (std::size_t b = 0; b < kBuckets; ++b) counts[b] += odd[b];
   std::partial_sum(bucket_start_.begin(), bucket_start_.end(), bucket_start_.begin());
   if (gathered_at_.size() != kBuckets) {
     gathered_at_.assign(kBuckets, kNotGathered);
@@ -89,8 +100,59 @@ void RankedEdges::countIntoBuckets() {
   counted_ = true;
 }
 
+namespace {
+
+// Appends the key of every position in [begin, end) whose bucket is wanted to its bucket's slots.
+struct BucketFilter {
+  const std::uint32_t* bits;
+  std::uint32_t smallest;
+  int shift;
+  const std::int32_t* wanted;  // per bucket: -1 wanted, 0 not
+  std::uint32_t* fill;
+  std::uint64_t* gathered;
+
+  void scalar(std::size_t begin, std::size_t end) const {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t b = (bits[i] - smallest) >> shift;
+      if (wanted[b] != 0) gathered[fill[b]++] = keyOf(bits[i], i);
+    }
+  }
+
+#if defined(__x86_64__)
+  // Eight positions per step: their wanted flags come from one gather, and the few wanted
+  // positions (a skip rank's bucket holds a few keys of thousands) go through scalar().
+  __attribute__((target("avx2"))) std::size_t avx2(std::size_t count) const {
+    const __m256i low = _mm256_set1_epi32(static_cast<int>(smallest));
+    const __m128i by = _mm_cvtsi32_si128(shift);
+    std::size_t i = 0;
+    for (; i + 8 <= count; i += 8) {
+      const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bits + i));
+      const __m256i b = _mm256_srl_epi32(_mm256_sub_epi32(v, low), by);
+      const __m256i flags = _mm256_i32gather_epi32(wanted, b, 4);
+      auto lanes = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(flags)));
+      while (lanes != 0) {
+        const auto lane = static_cast<std::size_t>(std::countr_zero(lanes));
+        scalar(i + lane, i + lane + 1);
+        lanes &= lanes - 1;
+      }
+    }
+    return i;
+  }
+#endif
+
+  void run(std::size_t count) const {
+    std::size_t done = 0;
+#if defined(__x86_64__)
+    if (__builtin_cpu_supports("avx2")) done = avx2(count);
+#endif
+    scalar(done, count);
+  }
+};
+
+}  // namespace
+
 void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
-  std::uint8_t wanted[kBuckets] = {};
+  std::int32_t wanted[kBuckets] = {};
   const std::size_t first_new = gathered_buckets_.size();
   std::size_t end = gathered_.size();
   auto bucket = bucket_start_.begin();
@@ -102,20 +164,12 @@ void RankedEdges::gatherBuckets(std::size_t k, std::size_t stride) {
       fill_[b] = static_cast<std::uint32_t>(end);
       end += bucket_start_[b + 1] - bucket_start_[b];
       gathered_buckets_.push_back(static_cast<std::uint32_t>(b));
-      wanted[b] = 1;
+      wanted[b] = -1;
     }
     if (stride == 0) break;
   }
   gathered_.resize(end);
-  const std::uint32_t* bits = float_bits_.data();
-  const std::uint32_t smallest = smallest_bits_;
-  const int shift = bucket_shift_;
-  std::uint64_t* gathered = gathered_.data();
-  std::uint32_t* fill = fill_.data();
-  for (std::size_t i = 0; i < count_; ++i) {
-    const std::uint32_t b = (bits[i] - smallest) >> shift;
-    if (wanted[b]) gathered[fill[b]++] = keyOf(bits[i], i);
-  }
+  BucketFilter{float_bits_.data(), smallest_bits_, bucket_shift_, wanted, fill_.data(), gathered_.data()}.run(count_);
   for (std::size_t j = first_new; j < gathered_buckets_.size(); ++j) {
     const std::uint32_t b = gathered_buckets_[j];
     std::sort(gathered_.begin() + gathered_at_[b], gathered_.begin() + fill_[b]);

@@ -35,9 +35,16 @@ struct PoseRankIndex::Tree {
 };
 
 PoseRankIndex::PoseRankIndex(const double* const columns[3], std::size_t count, const double weights[3])
-    : points_(3 * count), weights_{weights[0], weights[1], weights[2]} {
+    : points_(6 * count), weights_{weights[0], weights[1], weights[2]} {
+  // Point i and, at i + count, its image one turn away on the other side of the wrap.
+  const double turn = 2.0 * std::numbers::pi;
   for (std::size_t i = 0; i < count; ++i) {
-    for (int c = 0; c < 3; ++c) points_[3 * i + c] = weights[c] * columns[c][i];
+    const double yaw = columns[2][i];
+    const double image_yaw = yaw < 0.0 ? yaw + turn : yaw - turn;
+    for (int c = 0; c < 3; ++c) {
+      points_[3 * i + c] = weights[c] * columns[c][i];
+      points_[3 * (count + i) + c] = weights[c] * (c == 2 ? image_yaw : columns[c][i]);
+    }
   }
   tree_ = std::make_unique<Tree>(&points_);
 }
@@ -45,33 +52,25 @@ PoseRankIndex::PoseRankIndex(const double* const columns[3], std::size_t count, 
 PoseRankIndex::~PoseRankIndex() = default;
 
 std::size_t PoseRankIndex::memoryBytes() const {
-  // Points, the tree's index permutation and about one node per 12 points (leaves of up to 24).
-  return points_.capacity() * sizeof(double) + size() * sizeof(std::uint32_t) + size() / 12 * 80;
+  // Points and images, the tree's index permutation and about one node per 12 points (leaves of up to 24).
+  return points_.capacity() * sizeof(double) + 2 * size() * sizeof(std::uint32_t) + 2 * size() / 12 * 80;
 }
 
 void PoseRankIndex::nearest(const double target[3], std::size_t k, std::vector<PoseIndexMatch>& out, double& bound) const {
   bound = std::numeric_limits<double>::infinity();
-  k = std::min(k, size());
+  const std::size_t points = points_.size() / 3;
+  k = std::min(k, points);
   if (k == 0) return;
-  // For yaw a and target t in [-pi, pi), the wrapped difference is a - t or a - (t -+ 2 pi).
-  const double turn = 2.0 * std::numbers::pi;
-  const double images[2] = {target[2], target[2] >= 0.0 ? target[2] - turn : target[2] + turn};
+  // For yaw a and target t in [-pi, pi), the wrapped difference is a - t or that of a's image
+  // (a + 2 pi for a < 0, a - 2 pi otherwise), whichever is smaller: one query sees both.
   thread_local std::vector<std::uint32_t> indices;
   thread_local std::vector<double> distances;
   indices.resize(k);
   distances.resize(k);
-  for (int image = 0; image < 2; ++image) {
-    if (image == 1) {
-      // Every point's yaw lies in [-pi, pi), so in the second image it is at least pi - |t|
-      // from the target: that image is skipped when this cannot beat the first's k-th.
-      const double gap = weights_[2] * (std::numbers::pi - std::abs(target[2]));
-      if (gap * gap >= bound) break;
-    }
-    const double query[3] = {weights_[0] * target[0], weights_[1] * target[1], weights_[2] * images[image]};
-    const std::size_t found = tree_->kd_tree.knnSearch(query, k, indices.data(), distances.data());
-    for (std::size_t j = 0; j < found; ++j) out.push_back({indices[j], distances[j]});
-    if (found == k && k < size()) bound = std::min(bound, distances[k - 1]);
-  }
+  const double query[3] = {weights_[0] * target[0], weights_[1] * target[1], weights_[2] * target[2]};
+  const std::size_t found = tree_->kd_tree.knnSearch(query, k, indices.data(), distances.data());
+  for (std::size_t j = 0; j < found; ++j) out.push_back({static_cast<std::uint32_t>(indices[j] % size()), distances[j]});
+  if (found == k && k < points) bound = distances[k - 1];
 }
 
 }  // namespace bboe

@@ -146,10 +146,14 @@ TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
         const std::vector<RankedCandidate> expected = bruteForceRanking(query, ws);
         for (const RankedCandidate& c : expected) ASSERT_FALSE(std::binary_search(excluded.begin(), excluded.end(), c.edge));
         if (expected.empty()) continue;
-        // Rank 0 alone (the index path for pose-only systems), then strided ranks on demand.
+        // Rank 0 alone (the index path for pose-only systems), then strided ranks on demand,
+        // in even trials with the stride announced as beta_biased announces it.
         EXPECT_EQ(query.rank(0, ws), expected[0]) << "trial " << trial;
         const std::size_t stride = 1 + expected.size() / 20;
-        for (std::size_t k = stride; k < expected.size(); k += stride) ASSERT_EQ(query.rank(k, ws), expected[k]) << "rank " << k;
+        const std::size_t announced = trial % 2 == 0 ? stride : 0;
+        for (std::size_t k = stride; k < expected.size(); k += stride) {
+          ASSERT_EQ(query.rank(k, ws, announced), expected[k]) << "rank " << k;
+        }
         // Ranks asked in any order, again from a fresh ranking.
         query.beginRanking(x, target, 0.1, direction, ws, &excluded);
         for (std::size_t k : {expected.size() - 1, expected.size() / 2, std::size_t{1}, std::size_t{0}, expected.size() / 3}) {

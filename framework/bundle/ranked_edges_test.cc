@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "framework/core/random.h"
 
 namespace bboe {
@@ -43,6 +45,27 @@ TEST(RankedEdgesTest, StridedRanksMatchTheFullSort) {
     RankedEdges lazy;
     fill(lazy, c);
     for (std::size_t k = 0; k < 1000; k += stride) EXPECT_EQ(lazy.rank(k), sorted[k]) << "rank " << k;
+  }
+}
+
+// Distances over nine decades (buckets a wide shift apart) and a count that is not a multiple
+// of the filter's eight lanes; the stride announced as beta_biased announces it, then ranks
+// inside and outside the gathered buckets asked in any order.
+TEST(RankedEdgesTest, AnnouncedStridesMatchTheFullSort) {
+  SplitMix64 rng(5);
+  std::vector<double> distances;
+  for (int i = 0; i < 2003; ++i) distances.push_back(std::pow(10.0, rng.uniform(-6.0, 3.0)) * (i % 9 == 0 ? 0.0 : 1.0));
+  RankedEdges sorted;
+  sorted.assign(distances.data(), nullptr, distances.size());
+  sorted.sortAll();
+  for (std::size_t stride : {1u, 7u, 100u, 667u}) {
+    RankedEdges lazy;
+    lazy.assign(distances.data(), nullptr, distances.size());
+    for (std::size_t k = stride; k < distances.size(); k += stride) ASSERT_EQ(lazy.rank(k, stride), sorted.rank(k)) << "rank " << k;
+    for (int query = 0; query < 200; ++query) {
+      const auto k = static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(distances.size()) - 1));
+      ASSERT_EQ(lazy.rank(k, query % 3 == 0 ? stride : 0), sorted.rank(k)) << "rank " << k;
+    }
   }
 }
 

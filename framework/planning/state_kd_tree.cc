@@ -5,6 +5,7 @@
 #include <limits>
 #include <nanoflann.hpp>
 #include <numbers>
+#include <utility>
 
 #include "framework/core/angles.h"
 
@@ -26,13 +27,46 @@ struct PointCloud {
 };
 
 using Metric = nanoflann::L2_Simple_Adaptor<double, PointCloud>;
-using Index = nanoflann::KDTreeSingleIndexDynamicAdaptor<Metric, PointCloud, -1, std::uint32_t>;
+
+// The search code of one index per state dimension: a fixed dimension lets nanoflann keep its
+// per-query distance vector on the stack (a heap allocation per sub-tree and query otherwise)
+// and unroll its distance loops.
+class IndexBase {
+ public:
+  virtual ~IndexBase() = default;
+  virtual void addPoints(std::uint32_t first, std::uint32_t last) = 0;
+  virtual void findNeighbors(nanoflann::KNNResultSet<double, std::uint32_t>& result, const double* query) const = 0;
+  virtual void findNeighbors(nanoflann::RadiusResultSet<double, std::uint32_t>& result, const double* query) const = 0;
+};
+
+template <int kDim>
+class FixedIndex final : public IndexBase {
+ public:
+  explicit FixedIndex(const PointCloud& cloud) : index_(kDim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+  void addPoints(std::uint32_t first, std::uint32_t last) override { index_.addPoints(first, last); }
+  void findNeighbors(nanoflann::KNNResultSet<double, std::uint32_t>& result, const double* query) const override {
+    index_.findNeighbors(result, query, nanoflann::SearchParams());
+  }
+  void findNeighbors(nanoflann::RadiusResultSet<double, std::uint32_t>& result, const double* query) const override {
+    index_.findNeighbors(result, query, nanoflann::SearchParams());
+  }
+
+ private:
+  nanoflann::KDTreeSingleIndexDynamicAdaptor<Metric, PointCloud, kDim, std::uint32_t> index_;
+};
+
+template <std::size_t... kDims>
+std::unique_ptr<IndexBase> makeIndex(int dim, const PointCloud& cloud, std::index_sequence<kDims...>) {
+  std::unique_ptr<IndexBase> index;
+  ((dim == static_cast<int>(kDims) + 1 ? (index = std::make_unique<FixedIndex<static_cast<int>(kDims) + 1>>(cloud), true) : false) || ...);
+  return index;
+}
 
 }  // namespace
 
 struct StateKdTree::Impl {
   explicit Impl(const System& s)
-      : index(s.stateDim(), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+      : index(makeIndex(s.stateDim(), cloud, std::make_index_sequence<kMaxStateDim>{})) {
     cloud.dim = s.stateDim();
     weights.resize(cloud.dim);
     for (int i = 0; i < cloud.dim; ++i) weights[i] = s.distanceWeights()[i];
@@ -70,7 +104,7 @@ struct StateKdTree::Impl {
   }
 
   PointCloud cloud;
-  Index index;
+  std::unique_ptr<IndexBase> index;
   std::vector<double> weights;
   std::vector<int> angles;
 };
@@ -84,7 +118,7 @@ void StateKdTree::add(const State& x) {
   const std::size_t n = size();
   impl_->cloud.coords.resize((n + 1) * impl_->cloud.dim);
   impl_->embed(x, &impl_->cloud.coords[n * impl_->cloud.dim]);
-  impl_->index.addPoints(static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(n));
+  impl_->index->addPoints(static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(n));
 }
 
 std::size_t StateKdTree::size() const { return impl_->cloud.kdtree_get_point_count(); }
@@ -100,7 +134,7 @@ int StateKdTree::nearest(const State& x) const {
     double d_sq = 0.0;
     nanoflann::KNNResultSet<double, std::uint32_t> result(1);
     result.init(&idx, &d_sq);
-    impl_->index.findNeighbors(result, point, nanoflann::SearchParams());
+    impl_->index->findNeighbors(result, point);
     if (result.size() == 1 && (d_sq < best_sq || (d_sq == best_sq && idx < best))) {
       best_sq = d_sq;
       best = idx;
@@ -124,7 +158,7 @@ void StateKdTree::withinRadius(const State& x, double radius, std::vector<int>& 
   thread_local std::vector<std::pair<std::uint32_t, double>> hits;  // no allocation per query
   impl_->forEachImage(q, radius, [&](const double* image) {
     nanoflann::RadiusResultSet<double, std::uint32_t> result(r_sq, hits);
-    impl_->index.findNeighbors(result, image, nanoflann::SearchParams());
+    impl_->index->findNeighbors(result, image);
     for (const auto& [idx, d_sq] : hits) out.push_back(static_cast<int>(idx));
   });
   std::sort(out.begin(), out.end());

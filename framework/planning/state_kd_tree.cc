@@ -5,6 +5,8 @@
 #include <limits>
 #include <nanoflann.hpp>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "framework/core/angles.h"
@@ -58,7 +60,8 @@ class FixedIndex final : public IndexBase {
 template <std::size_t... kDims>
 std::unique_ptr<IndexBase> makeIndex(int dim, const PointCloud& cloud, std::index_sequence<kDims...>) {
   std::unique_ptr<IndexBase> index;
-  ((dim == static_cast<int>(kDims) + 1 ? (index = std::make_unique<FixedIndex<static_cast<int>(kDims) + 1>>(cloud), true) : false) || ...);
+  (void)((dim == static_cast<int>(kDims) + 1 ? (index = std::make_unique<FixedIndex<static_cast<int>(kDims) + 1>>(cloud), true) : false) || ...);
+  if (!index) throw std::logic_error("StateKdTree: state dimension " + std::to_string(dim) + " outside 1.." + std::to_string(kMaxStateDim));
   return index;
 }
 

@@ -5,7 +5,7 @@
 // twice, at its yaw and at its image one turn away on the other side of the wrap, so the
 // weighted distance with yaw wrap is the nearer of an edge's two points and one query finds
 // it: 1.5 us against 2.1 us for two queries over single points (10k edges,
-// BM_BiasedQueryRankZero), for twice the build time and 70 more bytes per edge.
+// BM_BiasedQueryRankZero), for twice the build time and 50 more bytes per edge.
 
 #include <cstdint>
 #include <memory>

@@ -109,8 +109,9 @@ std::optional<RankedCandidate> BundleQuery::indexedRankZero(BundleQueryWorkspace
   const PoseRankIndex* index =
       ws.direction == EdgeDirection::kForward ? bundle_->forwardRankIndex() : bundle_->backwardRankIndex();
   if (index == nullptr || !ws.every_edge) return std::nullopt;
-  // Two neighbours per yaw image: the second proves the first's float is the smallest, or
-  // (a tie after rounding, rare) sends the query to the full pass. Four cost 30 % more.
+  // Two nearest points (the index holds each edge at both yaw images): the second proves the
+  // first's float is the smallest, or (a tie after rounding, rare) sends the query to the full
+  // pass.
   // Excluded edges are found and dropped like any other, so the query asks for that many more.
   constexpr std::size_t kNeighbours = 2;
   const std::size_t excluded = ws.excluded ? ws.excluded->size() : 0;

@@ -8,8 +8,10 @@
 #include <string>
 
 #include "cli/cli_context.h"
+#include "framework/core/input_error.h"
 #include "framework/scenario/scenario.h"
 #include "framework/smoothing/smoother.h"
+#include "framework/smoothing/velocity_layout.h"
 #include "framework/solution/solution.h"
 
 namespace bboe {
@@ -63,6 +65,11 @@ void addSmoothCommand(CLI::App& app, CliContext& ctx) {
     options.refine = !args->no_refine;
     options.check("bboe smooth");
     const Scenario scenario = loadScenario(args->scenario, *ctx.systems);
+    if (!hasVelocityLayout(*scenario.system)) {
+      throw InputError(args->scenario, "robots[0].type",
+                       fmt::format("bboe smooth cannot retime system '{}': its velocities are not declared "
+                                   "(SystemEntry::smoothing)", scenario.system->name()));
+    }
     const SmoothingResult result = smoothSolution(scenario, loadSolution(args->solution), options);
     saveSolution(result.solution, args->out);
     const SmoothingReport& r = result.report;

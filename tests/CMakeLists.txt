@@ -10,13 +10,17 @@ if(BBOE_BUILD_TESTS)
     SOURCES cli_end_to_end_test.cc
     LIBS bboe_test_child_process
     LABELS end_to_end)
+  bboe_add_gtest(smooth_end_to_end_test
+    SOURCES smooth_end_to_end_test.cc
+    LIBS bboe_test_child_process nlohmann_json::nlohmann_json
+    LABELS end_to_end)
 
   # The registries extended with the example plug-in's strategy and planner, linked in.
   bboe_add_gtest(bboe_registries_test
     SOURCES registries_test.cc ${PROJECT_SOURCE_DIR}/examples/custom_strategy/best_few.cc
     LIBS bboe_strategies bboe_validation)
 
-  foreach(test sweep_end_to_end_test cli_end_to_end_test)
+  foreach(test sweep_end_to_end_test cli_end_to_end_test smooth_end_to_end_test)
     target_compile_definitions(${test} PRIVATE BBOE_EXECUTABLE="$<TARGET_FILE:bboe>")
     add_dependencies(${test} bboe)
   endforeach()
@@ -31,6 +35,16 @@ if(BBOE_BUILD_TESTS)
   set_tests_properties(Slurm.ShardedSweepsMergeToTheLocalResults PROPERTIES
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900 LABELS end_to_end
                        ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+endif()
+
+# The documentation as a test: every shell block of README.md, docs/, experiments/README.md and
+# paper/ runs in order on what the commands before it wrote (tests/docs/documented_commands_test.py).
+# The pages name build/release, so only that build runs them.
+if(BBOE_BUILD_TESTS AND PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build/release")
+  add_test(NAME Docs.EveryDocumentedCommandRuns
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/documented_commands_test.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.EveryDocumentedCommandRuns PROPERTIES
+                       TIMEOUT 1500 LABELS end_to_end ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
 
 # The layer order (README, "Layout"): no include, target link or needed symbol points up it.

@@ -172,10 +172,10 @@ TEST_F(SweepEndToEnd, SmoothRecordsTheSmoothingColumnsOfEverySolvedTrial) {
   const fs::path out = kWork / "smooth";
   ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE solved = 1"), 2);
-  // Smoothed, or returned unchanged with smoothed = 0: either way every column is filled.
+  // Both smoothed (bboe's easy paths always are), every column filled.
   EXPECT_EQ(count(out / "results.db",
                   "SELECT COUNT(*) FROM runs WHERE travel_time_before > 0 AND travel_time_after > 0 AND "
-                  "path_length_after > 0 AND max_acceleration_after >= 0 AND smoothing_solve_time >= 0 AND smoothed IS NOT NULL"),
+                  "path_length_after > 0 AND max_acceleration_after >= 0 AND smoothing_solve_time >= 0 AND smoothed = 1"),
             2);
   EXPECT_EQ(count(out / "results.db", "SELECT COUNT(*) FROM runs WHERE smoothed = 1 AND max_acceleration_after > 0.25 + 1e-9"), 0);
   // Every solution's travel time, and the exact time-optimal one beneath the smoothed result's.

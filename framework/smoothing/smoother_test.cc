@@ -158,6 +158,29 @@ TEST(SmootherTest, InvalidInputIsReturnedUnchanged) {
   EXPECT_EQ(solutionToJson(result.solution).dump(), solutionToJson(c.solution).dump());
 }
 
+// A file written by a planner records its travel time and a sweep's verdict; read back, it
+// smooths (with and without shortcuts) into a path that validates, carrying neither stale figure.
+TEST(SmootherTest, ASolutionReadFromItsFileSmoothsAndValidates) {
+  const Case c = diffDriveCase();
+  nlohmann::json written = solutionToJson(c.solution);
+  written["statistics"]["validated"] = true;
+  const Solution read = solutionFromJson(written, "written.json");
+  ASSERT_TRUE(read.recorded_travel_time_s.has_value());
+  for (const bool shortcut : {false, true}) {
+    SmoothingOptions options;
+    options.shortcut = shortcut;
+    const SmoothingResult result = smoothSolution(c.scenario, read, options);
+    ASSERT_TRUE(result.report.smoothed) << result.report.message;
+    EXPECT_FALSE(result.solution.recorded_travel_time_s.has_value());
+    EXPECT_FALSE(result.solution.statistics.contains("validated"));
+    EXPECT_TRUE(result.solution.statistics.contains("smoothing"));
+    const Solution reread = solutionFromJson(solutionToJson(result.solution), "smoothed.json");
+    const ValidationReport check = validateSolution(c.scenario, reread);
+    EXPECT_TRUE(check.valid) << check.verdict;
+    EXPECT_NEAR(*reread.recorded_travel_time_s, travelTime(result.solution), 1e-9);
+  }
+}
+
 // A robot that may not accelerate at all cannot follow a path that moves.
 TEST(SmootherTest, FallsBackOnAPathTheRobotCannotFollow) {
   Case c = diffDriveCase();

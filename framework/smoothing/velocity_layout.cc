@@ -15,9 +15,14 @@ int stepCount(const Segment& segment, double dt) { return static_cast<int>(std::
 
 }  // namespace
 
+bool hasVelocityLayout(const System& system) {
+  const SystemEntry* entry = systemRegistry().find(system.name());
+  return entry != nullptr && !entry->smoothing.velocities.empty();
+}
+
 VelocityLayout velocityLayout(const System& system) {
   const SystemEntry* entry = systemRegistry().find(system.name());
-  if (entry == nullptr || entry->smoothing.velocities.empty()) {
+  if (!hasVelocityLayout(system)) {
     throw InputError(system.name(), "system", "the smoother does not know where this system's velocities are (SystemEntry::smoothing)");
   }
   const SystemDescription& d = system.description();

@@ -27,7 +27,9 @@ struct VelocityLayout {
   std::vector<VelocityChannel> channels;
 };
 
-// Throws InputError(system name, "system", ...) for a system the smoother does not know.
+// Whether the smoother knows where this system's velocities are (SystemEntry::smoothing).
+bool hasVelocityLayout(const System& system);
+// Throws InputError(system name, "system", ...) for a system without one.
 VelocityLayout velocityLayout(const System& system);
 
 // The velocities of every channel along a solution, one row per instant: for first-order

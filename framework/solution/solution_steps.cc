@@ -36,6 +36,11 @@ Solution withControls(const Solution& input, const std::vector<Control>& control
   Solution path = solutionFromControls(input.start, controls, system, input.scenario);
   out.segments = std::move(path.segments);
   out.cost = path.cost;
+  out.cost_recorded = true;
+  // The input's file may have recorded its own travel time; the new path has not recorded one.
+  out.recorded_travel_time_s.reset();
+  // Verdicts about the input's path do not hold for this one; the planner's run still does.
+  for (const char* key : kPathStatistics) out.statistics.erase(key);
   return out;
 }
 

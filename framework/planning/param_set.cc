@@ -1,6 +1,9 @@
 #include "framework/planning/param_set.h"
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include <charconv>
 #include <cmath>
@@ -14,6 +17,7 @@ std::string ParamSpec::typeName() const {
     using T = std::remove_pointer_t<decltype(f)>;
     if constexpr (std::is_same_v<T, double>) return "real";
     if constexpr (std::is_same_v<T, int>) return "int";
+    if constexpr (std::is_same_v<T, std::string>) return "choice";
     return "bool";
   }, field);
 }
@@ -22,12 +26,14 @@ std::string ParamSpec::valueText() const {
   return std::visit([](auto* f) -> std::string {
     using T = std::remove_pointer_t<decltype(f)>;
     if constexpr (std::is_same_v<T, bool>) return *f ? "true" : "false";
+    else if constexpr (std::is_same_v<T, std::string>) return *f;
     else return fmt::format("{}", *f);
   }, field);
 }
 
 std::string ParamSpec::rangeText() const {
   if (std::holds_alternative<bool*>(field)) return "{false, true}";
+  if (std::holds_alternative<std::string*>(field)) return fmt::format("{{{}}}", fmt::join(choices, ", "));
   return fmt::format("[{}, {}]", min, max);
 }
 
@@ -39,6 +45,9 @@ void ParamSet::declare(std::string name, int* field, int min, int max, std::stri
 }
 void ParamSet::declare(std::string name, bool* field, std::string doc) {
   specs_.push_back({std::move(name), std::move(doc), field, 0.0, 1.0});
+}
+void ParamSet::declare(std::string name, std::string* field, std::vector<std::string> choices, std::string doc) {
+  specs_.push_back({std::move(name), std::move(doc), field, 0.0, 0.0, std::move(choices)});
 }
 
 const ParamSpec* ParamSet::find(const std::string& name) const {
@@ -60,6 +69,11 @@ void ParamSet::set(const std::string& name, const std::string& text, const std::
       if (text == "true" || text == "1") *f = true;
       else if (text == "false" || text == "0") *f = false;
       else bad("expected true or false, got '" + text + "'");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (std::find(spec->choices.begin(), spec->choices.end(), text) == spec->choices.end()) {
+        bad(fmt::format("expected one of {}, got '{}'", spec->rangeText(), text));
+      }
+      *f = text;
     } else {
       T v{};
       const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -92,7 +106,7 @@ void ParamSet::set(const std::string& name, const nlohmann::json& value, const s
   if (value.is_number_integer()) return set(name, std::to_string(value.get<long long>()), source);
   if (value.is_number()) return set(name, fmt::format("{}", value.get<double>()), source);
   if (value.is_string()) return set(name, value.get<std::string>(), source);
-  throw InputError(source, name, "expected a number or a boolean");
+  throw InputError(source, name, "expected a number, a boolean or a name");
 }
 
 nlohmann::json ParamSet::values() const {

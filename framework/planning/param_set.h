@@ -14,9 +14,10 @@ namespace bboe {
 struct ParamSpec {
   std::string name;
   std::string doc;
-  std::variant<double*, int*, bool*> field;
+  std::variant<double*, int*, bool*, std::string*> field;
   double min = 0.0;  // ranges apply to the numeric kinds
   double max = 0.0;
+  std::vector<std::string> choices;  // the values a std::string field may take
 
   std::string typeName() const;
   std::string valueText() const;
@@ -33,6 +34,8 @@ class ParamSet {
   void declare(std::string name, double* field, double min, double max, std::string doc);
   void declare(std::string name, int* field, int min, int max, std::string doc);
   void declare(std::string name, bool* field, std::string doc);
+  // One of a fixed set of names, e.g. queue_key in {d_h, g_d_h}.
+  void declare(std::string name, std::string* field, std::vector<std::string> choices, std::string doc);
 
   // Parses and range-checks; throws InputError(source, name, ...) for an unknown name, a
   // malformed value or one out of range.

@@ -74,6 +74,8 @@ class GoalConnectedPlanner final : public Planner {
   void declareLike(const ParamSpec& spec, Field* field) {
     if constexpr (std::is_same_v<Field, bool>) {
       params_.declare(spec.name, field, spec.doc);
+    } else if constexpr (std::is_same_v<Field, std::string>) {
+      params_.declare(spec.name, field, spec.choices, spec.doc);
     } else if constexpr (std::is_same_v<Field, int>) {
       params_.declare(spec.name, field, static_cast<int>(spec.min), static_cast<int>(spec.max), spec.doc);
     } else {

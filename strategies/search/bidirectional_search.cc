@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <string>
 
 #include "strategies/search/heuristic_radius.h"
 #include "strategies/search/state_sampler.h"
@@ -17,6 +18,13 @@ struct BidirectionalOptions {
   double delta_hr = 1.0;    // the largest r_k: how far reverse nodes focus the forward tree
   bool pop_once = false;    // a popped forward node never re-enters the queue (the authors' code)
   double delta_reach = 0.0; // reverse nodes this close to a forward node an exploitation added stop being targets
+  // The queue's key: d(x, y) + h(y) (the authors' code), or g(x) + d(x, y) + h(y), with which a
+  // forward node sitting on a reverse node keeps the head of the queue while it barely moves
+  // (docs/design-notes.md, "The exploitation queue").
+  std::string queue_key = "d_h";
+  // Which forward node a new reverse node re-keys, and which reverse node keys a new forward
+  // node: the single nearest within r_k (the authors' code), or every one within r_k.
+  std::string queue_update = "nearest";
 };
 
 class BidirectionalSearch final : public TreeSearch {
@@ -30,6 +38,12 @@ class BidirectionalSearch final : public TreeSearch {
     params_.declare("delta_reach", &o_.delta_reach, 0.0, 1e6,
                     "after an exploitation, reverse nodes within this distance of the new forward node are no longer "
                     "exploitation targets (the authors' code, 1.0 on the treaded vehicle); 0: off");
+    params_.declare("queue_key", &o_.queue_key, {"d_h", "g_d_h"},
+                    "exploitation queue key of a forward node x through a reverse node y: d(x,y) + h(y) (the authors' "
+                    "code) or g(x) + d(x,y) + h(y)");
+    params_.declare("queue_update", &o_.queue_update, {"nearest", "radius"},
+                    "a new node of one tree keys the single nearest node of the other within r_k (the authors' code), "
+                    "or every one within r_k");
   }
 
  private:
@@ -57,7 +71,14 @@ class BidirectionalSearch final : public TreeSearch {
     std::vector<char> consumed(1, 0);
     const double d = system.stateDim();
 
-    // Lines 14 and 38 share one key: the best g(x) + d(x, y) + h(y) over reverse nodes y near x.
+    const bool key_has_g = o_.queue_key == "g_d_h";
+    const bool update_nearest = o_.queue_update == "nearest";
+    // Lines 14 and 38 share one key through reverse node y: [g(x) +] d(x, y) + h(y).
+    const auto keyThrough = [&](int f, int y) {
+      const TreeNode& x = forward.node(f);
+      return (key_has_g ? x.cost : 0.0) + system.distance(x.state, reverse.node(y).state) + reverse.node(y).cost;
+    };
+    // The best key over unconsumed reverse nodes within r of x; also exploitation's target.
     const auto bestThroughReverse = [&](int f, double r, int* best_node) {
       {
         PhaseTimer t(run.stats.phases.nearest_neighbour_s);
@@ -66,7 +87,7 @@ class BidirectionalSearch final : public TreeSearch {
       double best = std::numeric_limits<double>::infinity();
       for (int y : near) {
         if (consumed[static_cast<std::size_t>(y)]) continue;
-        const double key = forward.node(f).cost + system.distance(forward.node(f).state, reverse.node(y).state) + reverse.node(y).cost;
+        const double key = keyThrough(f, y);
         if (key < best) {
           best = key;
           if (best_node) *best_node = y;
@@ -80,10 +101,15 @@ class BidirectionalSearch final : public TreeSearch {
         queued_key[f] = key;
       }
     };
-    const auto enqueue = [&](int f, double r) { offer(f, bestThroughReverse(f, r, nullptr)); };
     const auto nearestIn = [&](const SearchTree& tree, const State& x) {
       PhaseTimer t(run.stats.phases.nearest_neighbour_s);
       return tree.nearest(x);
+    };
+    // Line 38: a new forward node enters the queue through the reverse nodes within r_k.
+    const auto enqueue = [&](int f, double r) {
+      if (!update_nearest) return offer(f, bestThroughReverse(f, r, nullptr));
+      const int y = nearestIn(reverse, forward.node(f).state);
+      if (system.distance(forward.node(f).state, reverse.node(y).state) <= r) offer(f, keyThrough(f, y));
     };
 
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
@@ -97,17 +123,21 @@ class BidirectionalSearch final : public TreeSearch {
         if (auto e = run.extender.extend(reverse.node(x_near).state, x_near, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
           const int x_rev = reverse.add(x_near, *e);
           consumed.push_back(0);
-          // updatePriorityQueue: forward nodes now within r_k of the new reverse node.
-          {
-            PhaseTimer t(run.stats.phases.nearest_neighbour_s);
-            forward.withinRadius(reverse.node(x_rev).state, r_k, near);
+          // updatePriorityQueue (line 14): the forward nodes within r_k of the new reverse node.
+          if (update_nearest) {
+            const int f = nearestIn(forward, reverse.node(x_rev).state);
+            if (system.distance(forward.node(f).state, reverse.node(x_rev).state) <= r_k) offer(f, keyThrough(f, x_rev));
+          } else {
+            {
+              PhaseTimer t(run.stats.phases.nearest_neighbour_s);
+              forward.withinRadius(reverse.node(x_rev).state, r_k, near);
+            }
+            // Each forward node's key already holds its best through the older reverse nodes,
+            // so only the path through the new one can improve it: O(1) per node, where
+            // recomputing the best over every reverse node within r_k made the update
+            // quadratic in r_k (docs/design-notes.md).
+            for (int f : near) offer(f, keyThrough(f, x_rev));
           }
-          // Each forward node's key already holds its best through the older reverse nodes,
-          // so only the path through the new one can improve it: O(1) per node, where
-          // recomputing the best over every reverse node within r_k made the update
-          // quadratic in r_k (docs/design-notes.md).
-          const TreeNode& y = reverse.node(x_rev);
-          for (int f : near) offer(f, forward.node(f).cost + system.distance(forward.node(f).state, y.state) + y.cost);
         }
       }
 

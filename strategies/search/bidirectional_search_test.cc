@@ -117,7 +117,8 @@ TEST(BidirectionalSearch, LargeHeuristicRadiiStillSolve) {
 
 // Solutions of main at 0ffc566 (before the ranking, timer and queue changes), `bboe plan
 // experiments/scenarios/medium.yaml --planner P --seed S --max-iterations 1500`: what the
-// planners compute must not have moved.
+// planners compute must not have moved. The bidirectional planners run with the queue they had
+// then (queue_key=g_d_h, queue_update=radius).
 struct Golden {
   const char* planner;
   std::uint64_t seed;
@@ -126,6 +127,8 @@ struct Golden {
   std::uint64_t propagation_attempts;
   std::uint64_t collision_checks;
 };
+
+const std::vector<std::pair<std::string, std::string>> kLandedQueue = {{"queue_key", "g_d_h"}, {"queue_update", "radius"}};
 
 TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
   const Golden golden[] = {
@@ -138,7 +141,9 @@ TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
       {"bboe", 2, false, 0.0, 6380, 47334},
   };
   for (const Golden& g : golden) {
-    const PlanResult r = plan(g.planner, "medium", g.seed, 1500);
+    const bool bidirectional = std::string(g.planner) == "gbrrt" || std::string(g.planner) == "bboe";
+    const PlanResult r = plan(g.planner, "medium", g.seed, 1500,
+                              bidirectional ? kLandedQueue : std::vector<std::pair<std::string, std::string>>{});
     EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
     EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
     EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "framework/core/input_error.h"
 #include "strategies/registries.h"
 #include "framework/scenario/scenario.h"
 #include "strategies/search/heuristic_radius.h"
@@ -149,6 +150,50 @@ TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
     EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
     EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
   }
+}
+
+// The same pin at today's defaults (queue_key=d_h, queue_update=nearest), `bboe plan
+// experiments/scenarios/medium.yaml --planner P --seed S --max-iterations 1500` at the commit
+// that made them the defaults.
+TEST(BidirectionalSearch, ResultsAtTheAuthorsQueueAreBitIdenticalToTheirPin) {
+  const Golden golden[] = {
+      {"gbrrt", 1, true, 36.807939235931116, 19760, 209975},
+      {"gbrrt", 2, true, 40.83795851795551, 12070, 125533},
+      {"bboe", 1, true, 49.92788153418969, 3246, 23613},
+      {"bboe", 2, true, 51.24905785694636, 7621, 49603},
+  };
+  for (const Golden& g : golden) {
+    const PlanResult r = plan(g.planner, "medium", g.seed, 1500);
+    EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
+  }
+}
+
+// The hover (docs/design-notes.md, "The exploitation queue"): with g in the key, a forward node
+// that sits on a reverse node y picks y itself as its target, its rank-0 edge barely moves it,
+// and the almost unchanged key keeps that chain at the head of the queue. Without g the key
+// falls as exploitation advances along the reverse tree, so hard is solved in far fewer
+// iterations: 6 of these 6 seeds within 1500 iterations against 1 of 6 (same update rule).
+TEST(BidirectionalSearch, ExploitationAdvancesAlongTheReverseTreeInsteadOfHovering) {
+  int solved_d_h = 0, solved_g_d_h = 0, solved_default = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    solved_d_h += plan("bboe", "hard", seed, 1500, {{"queue_key", "d_h"}, {"queue_update", "radius"}}).solution.solved;
+    solved_g_d_h += plan("bboe", "hard", seed, 1500, kLandedQueue).solution.solved;
+    solved_default += plan("bboe", "hard", seed, 1500).solution.solved;
+  }
+  EXPECT_GE(solved_d_h, 5);
+  EXPECT_GE(solved_default, 5);
+  EXPECT_LE(solved_g_d_h, 2);
+}
+
+TEST(BidirectionalSearch, QueueChoicesAreCheckedByName) {
+  std::unique_ptr<Planner> planner = plannerRegistry().make("bboe");
+  EXPECT_THROW(planner->params().set("queue_key", "g_h"), InputError);
+  EXPECT_THROW(planner->params().set("queue_update", "all"), InputError);
+  planner->params().set("queue_key", "g_d_h");
+  EXPECT_EQ(planner->params().values()["queue_key"], "g_d_h");
 }
 
 }  // namespace

@@ -8,8 +8,8 @@ that each command works on what the commands before it wrote.
 The scratch folder mirrors the checkout (symlinks), with `build/release` the build under test and
 `bboe` on PATH. Every experiment manifest there is a smaller copy of the shipped one (its first
 scenario, one trial, a budget of at most one second), so the sweeps the pages show run in seconds.
-A command runs as written unless it is listed below: NOT_RUN with the reason, or SMALLER with the
-replacement text. An entry that names no documented command fails the test, so that the tables
+A command runs as written, and must exit 0, unless it is listed below: NOT_RUN with the reason,
+SMALLER with the replacement text, or EXPECTED_EXIT with its code and why. An entry that names no documented command fails the test, so that the tables
 follow the pages. After each command, every file it was told to write (--out, -o, --svg,
 --ompl-log, --dynobench) must exist.
 """
@@ -30,7 +30,7 @@ SHELL_FENCES = {"sh", "bash", "shell"}
 
 # (page, command as written) -> why it is not run.
 NOT_RUN = {
-    ("README.md", "scripts/test"):
+    ("README.md", "scripts/test   # every test (GoogleTest unit tests and end-to-end tests, via ctest)"):
         "the test command itself: it runs this test",
     ("README.md", "bboe --plugin libmine.so list          # its planners beside ours; also for plan, bench and sweep"):
         "libmine.so stands for the reader's plug-in; Package.ExampleConsumerBuildsAgainstTheInstallAndPlans builds "
@@ -76,11 +76,16 @@ SMALLER = {
     ("README.md", "build/release/framework/bundle/bboe_bundle_benchmark   # incl. beta_biased queries at 10k/100k/1M "
                   "edges, index and rank-table build, lookup, rank error"):
         # The 1M-edge fixtures take most of a minute to build; the 10k ones show the binary runs.
-        "build/release/framework/bundle/bboe_bundle_benchmark --benchmark_min_time=0.01 --benchmark_filter=/10000",
+        "build/release/framework/bundle/bboe_bundle_benchmark --benchmark_min_time=0.01 --benchmark_filter=/10000$",
     ("README.md", "build/release/systems/bboe_systems_benchmark        # one RK4 step per system"):
         "build/release/systems/bboe_systems_benchmark --benchmark_min_time=0.01",
     ("README.md", "build/release/framework/world/collision_benchmark   # one footprint check per system"):
         "build/release/framework/world/collision_benchmark --benchmark_min_time=0.01",
+}
+# (page, command as written) -> (the exit code it must give, why it is not 0).
+EXPECTED_EXIT = {
+    ("README.md", "bboe merge out/main                                                   # shards/*.db -> out/main/results.db (idempotent)"):
+        (1, "the page runs shard 3 of 8 only, so merge merges it and names the seven missing shards"),
 }
 WRITTEN_FILE_FLAGS = {"--out", "-o", "--svg", "--ompl-log", "--dynobench"}
 COMMAND_TIMEOUT_S = 600
@@ -104,22 +109,32 @@ def shell_blocks(page_text):
 
 def commands(lines):
     """A block's commands: continuation lines joined, a loop or a quoted multi-line argument kept whole."""
-    result, pending = [], ""
+    result, pending, continued = [], "", False
     for line in lines:
         if not pending and not line.strip():
             continue
-        pending = f"{pending}\n{line}" if pending else line
-        if pending.endswith("\\"):
-            pending = pending[:-1].rstrip() + " "
+        pending = f"{pending}{' ' if continued else chr(10)}{line.strip() if continued else line}" if pending else line
+        continued = pending.endswith("\\")
+        if continued:
+            pending = pending[:-1].rstrip()
             continue
         text = pending.replace("\n", " ")
         opens_loop = re.match(r"\s*(for|while|until)\b", pending) and not re.search(r"\bdone\b", pending)
-        if pending.count("'") % 2 == 1 or opens_loop:
+        if not complete(pending) or opens_loop:
             continue
         result.append(pending if "\n" in pending else re.sub(r"\s+", " ", text).strip())
         pending = ""
     assert not pending, f"unterminated command: {pending}"
     return result
+
+
+def complete(text):
+    """Whether shell text closes every quote it opens (a quote inside a comment opens none)."""
+    try:
+        shlex.split(text, comments=True)
+        return True
+    except ValueError:
+        return False
 
 
 def key_text(command):
@@ -136,9 +151,12 @@ def written_files(command):
 
 def shrink_manifest(source, target):
     manifest = yaml.safe_load(source.read_text())
-    manifest["scenarios"] = manifest["scenarios"][:1]
-    if isinstance(manifest["scenarios"][0], dict):
-        manifest["scenarios"][0].pop("trials", None)
+    first = manifest["scenarios"][0]
+    if isinstance(first, dict) and "path" in first:
+        first = first["path"]
+    elif isinstance(first, dict) and "random" in first:
+        first["random"]["count"] = 1
+    manifest["scenarios"] = [first]
     manifest["trials"] = 1
     manifest["time_limit_s"] = min(float(manifest.get("time_limit_s", 1)), 1.0)
     target.write_text(yaml.safe_dump(manifest, sort_keys=False))
@@ -161,6 +179,9 @@ def scratch_checkout(source_dir, binary_dir, work):
 
 
 def main():
+    not_run = {(page, key_text(command)): why for (page, command), why in NOT_RUN.items()}
+    smaller = {(page, key_text(command)): text for (page, command), text in SMALLER.items()}
+    expected_exit = {(page, key_text(command)): code for (page, command), (code, _) in EXPECTED_EXIT.items()}
     binary_dir, source_dir = (pathlib.Path(p).resolve() for p in sys.argv[1:3])
     work = binary_dir / "documented_commands" / str(os.getpid())
     scratch_checkout(source_dir, binary_dir, work)
@@ -171,13 +192,17 @@ def main():
         for start, lines in shell_blocks((source_dir / page).read_text()):
             for command in commands(lines):
                 key = (page, key_text(command))
-                if key in NOT_RUN:
+                if key in not_run:
                     used.add(key)
-                    skipped.append(f"{page}:{start}: {key[1]}\n    not run: {NOT_RUN[key]}")
+                    skipped.append(f"{page}:{start}: {key[1]}\n    not run: {not_run[key]}")
                     continue
-                run_text = SMALLER.get(key, command)
-                if key in SMALLER:
+                run_text = smaller.get(key, command)
+                if key in smaller:
                     used.add(key)
+                if re.search(r"(^|[;&|\s])scripts/(setup|test|main)\b", run_text) and "BBOE_NO_SETUP=1" not in run_text:
+                    failures.append(f"{page}:{start}: `{run_text}` would set up and build again under the test; "
+                                    "list it in NOT_RUN or SMALLER")
+                    continue
                 began = time.monotonic()
                 try:
                     run = subprocess.run(["bash", "-euo", "pipefail", "-c", run_text], cwd=work, env=env,
@@ -188,13 +213,13 @@ def main():
                 ran += 1
                 print(f"[{time.monotonic() - began:6.1f} s] {page}:{start}: {run_text}", flush=True)
                 missing = [f for f in written_files(run_text) if not (work / f).exists()]
-                if code != 0 or missing:
+                if key in expected_exit:
+                    used.add(key)
+                if code != expected_exit.get(key, 0) or missing:
                     tail = "\n      ".join(output.strip().splitlines()[-8:])
                     failures.append(f"{page}:{start}: `{run_text}` exit {code}"
                                     + (f", did not write {missing}" if missing else "") + f"\n      {tail}")
-    stale = sorted(set(NOT_RUN) | set(SMALLER) - used)
-    stale = [k for k in stale if k not in used]
-    for page, command in stale:
+    for page, command in sorted((set(not_run) | set(smaller) | set(expected_exit)) - used):
         failures.append(f"{page}: the test's table names `{command}`, which the page no longer documents")
     print(f"\n{ran} documented commands run; {len(skipped)} not run:")
     for line in skipped:

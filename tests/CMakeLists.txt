@@ -47,6 +47,14 @@ if(BBOE_BUILD_TESTS AND PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build
                        TIMEOUT 1500 LABELS end_to_end ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
 
+# The smoothing benchmark's stored inputs are what today's `bboe plan` writes (issue 24).
+if(BBOE_BUILD_TESTS)
+  add_test(NAME Smoothing.StoredInputsAreWhatTodaysPlanWrites
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/experiments/smoothing/make_inputs.py $<TARGET_FILE:bboe> --check)
+  set_tests_properties(Smoothing.StoredInputsAreWhatTodaysPlanWrites PROPERTIES
+                       TIMEOUT 600 LABELS end_to_end ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+endif()
+
 # The layer order (README, "Layout"): no include, target link or needed symbol points up it.
 if(BBOE_BUILD_TESTS)
   add_test(NAME Layers.NothingPointsUpTheOrder

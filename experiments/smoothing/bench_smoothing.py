@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Smoothing benchmark on fixed inputs: `bboe smooth` on every saved solution of
-experiments/smoothing/inputs/ (20 bboe solutions per shipped scenario), without and with
+experiments/smoothing/inputs/ (20 bboe solutions per shipped scenario, written by
+make_inputs.py and checked first to be what the binary under test plans), without and with
 shortcuts; per scenario, the median times, travel times and path lengths beside the disc lower
 bound (path_lower_bound.py), as a markdown table. Times are each call's own (printed by bboe
 smooth); "smoothing" is the whole time scaling with its validation, shortcuts excluded.
@@ -17,6 +18,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import make_inputs  # noqa: E402
 import path_lower_bound  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -52,6 +54,10 @@ def main():
     parser.add_argument("--shortcut-time", default="0.05")
     parser.add_argument("--out")
     args = parser.parse_args()
+    stale = make_inputs.stale_inputs(args.binary)
+    if stale:
+        sys.exit(f"{len(stale)} inputs are not what {args.binary} plans ({', '.join(stale[:5])}, ...): "
+                 "rerun experiments/smoothing/make_inputs.py with it")
     # The shipped scenarios in their order of difficulty, then any other inputs by name.
     names = {p.name.rsplit("_seed", 1)[0] for p in INPUTS.glob("*.json")}
     scenarios = [s for s in SHIPPED if s in names] + sorted(names - set(SHIPPED))

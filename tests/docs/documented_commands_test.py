@@ -199,7 +199,10 @@ def main():
                 run_text = smaller.get(key, command)
                 if key in smaller:
                     used.add(key)
-                if re.search(r"(^|[;&|\s])scripts/(setup|test|main)\b", run_text) and "BBOE_NO_SETUP=1" not in run_text:
+                # The scratch folder's build/release is the build under test: a configure there
+                # would point that build at the scratch folder.
+                if (re.search(r"(^|[;&|\s])scripts/(setup|test|main)\b", run_text) and "BBOE_NO_SETUP=1" not in run_text
+                        or re.search(r"\bcmake\b", run_text)):
                     failures.append(f"{page}:{start}: `{run_text}` would set up and build again under the test; "
                                     "list it in NOT_RUN or SMALLER")
                     continue

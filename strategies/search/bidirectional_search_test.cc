@@ -129,6 +129,15 @@ struct Golden {
   std::uint64_t collision_checks;
 };
 
+// Planned on medium for 1500 iterations with these parameters, the run is the pinned one.
+void expectPinned(const Golden& g, const std::vector<std::pair<std::string, std::string>>& params) {
+  const PlanResult r = plan(g.planner, "medium", g.seed, 1500, params);
+    EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
+    EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
+}
+
 const std::vector<std::pair<std::string, std::string>> kLandedQueue = {{"queue_key", "g_d_h"}, {"queue_update", "radius"}};
 
 TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
@@ -143,12 +152,7 @@ TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
   };
   for (const Golden& g : golden) {
     const bool bidirectional = std::string(g.planner) == "gbrrt" || std::string(g.planner) == "bboe";
-    const PlanResult r = plan(g.planner, "medium", g.seed, 1500,
-                              bidirectional ? kLandedQueue : std::vector<std::pair<std::string, std::string>>{});
-    EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
+    expectPinned(g, bidirectional ? kLandedQueue : std::vector<std::pair<std::string, std::string>>{});
   }
 }
 
@@ -163,11 +167,7 @@ TEST(BidirectionalSearch, ResultsAtTheAuthorsQueueAreBitIdenticalToTheirPin) {
       {"bboe", 2, true, 51.24905785694636, 7621, 49603},
   };
   for (const Golden& g : golden) {
-    const PlanResult r = plan(g.planner, "medium", g.seed, 1500);
-    EXPECT_EQ(r.solution.solved, g.solved) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.solution.cost, g.cost) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.statistics.propagation_attempts, g.propagation_attempts) << g.planner << " seed " << g.seed;
-    EXPECT_EQ(r.statistics.collision_checks, g.collision_checks) << g.planner << " seed " << g.seed;
+    expectPinned(g, {});
   }
 }
 

@@ -162,6 +162,16 @@ def shrink_manifest(source, target):
     target.write_text(yaml.safe_dump(manifest, sort_keys=False))
 
 
+def pages_with_commands(source_dir):
+    """Every Markdown page of the checkout (git's tracked files) that holds a shell block."""
+    listed = subprocess.run(["git", "-C", str(source_dir), "ls-files", "*.md"], capture_output=True, text=True)
+    if listed.returncode != 0:  # not a git checkout (an exported tree): every page below the source
+        names = [str(p.relative_to(source_dir)) for p in source_dir.rglob("*.md") if "build" not in p.parts]
+    else:
+        names = listed.stdout.split()
+    return {name for name in names if shell_blocks((source_dir / name).read_text())}
+
+
 def scratch_checkout(source_dir, binary_dir, work):
     work.mkdir(parents=True)
     for entry in source_dir.iterdir():
@@ -222,6 +232,8 @@ def main():
                     tail = "\n      ".join(output.strip().splitlines()[-8:])
                     failures.append(f"{page}:{start}: `{run_text}` exit {code}"
                                     + (f", did not write {missing}" if missing else "") + f"\n      {tail}")
+    for page in pages_with_commands(source_dir) - set(PAGES):
+        failures.append(f"{page}: a page with shell blocks that the test does not read; add it to PAGES")
     for page, command in sorted((set(not_run) | set(smaller) | set(expected_exit)) - used):
         failures.append(f"{page}: the test's table names `{command}`, which the page no longer documents")
     print(f"\n{ran} documented commands run; {len(skipped)} not run:")

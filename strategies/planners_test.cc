@@ -49,6 +49,7 @@ TEST_P(SolvesEasy, EverySeedSolvesAndValidates) {
 // The issues ask bboe and bboe_uni for seeds 1..20, every baseline and OMPL peer for 1..10.
 INSTANTIATE_TEST_SUITE_P(Planners, SolvesEasy,
                          ::testing::Values(std::make_tuple("bboe", 20), std::make_tuple("bboe_uni", 20), std::make_tuple("bboe_directed", 20), std::make_tuple("bboe_official", 20),
+                                           std::make_tuple("bboe_table", 20), std::make_tuple("bboe_fast", 20),
                                            std::make_tuple("gbrrt", 10), std::make_tuple("rrt", 10), std::make_tuple("rrt_star", 10),
                                            std::make_tuple("gbrrt_eb", 10), std::make_tuple("rrt_eb", 10), std::make_tuple("sst", 10),
                                            std::make_tuple("sst_eb", 10), std::make_tuple("db_rrt", 10)),

@@ -49,6 +49,8 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
                       "beyond the paper: BBoE whose random forward expansions (Alg. 1 lines 29-31) use beta_biased toward the sample instead of Alg. 3"));
   r.add(bundlePlanner("bboe_table", "bidirectional", {.explore = "rank_table_skip_n", .exploit = "rank_table_skip_n", .exploit_alternative = "random", .random = "random_single"},
                       "beyond the paper: BBoE with beta_biased looked up in rank tables built at setup (pose-only systems; exact ranking elsewhere)"));
+  r.add(bundlePlanner("bboe_fast", "bidirectional", {.explore = "rank_table_skip_n", .exploit = "rank_table_skip_n", .exploit_alternative = "random", .random = "rank_table_skip_n"},
+                      "beyond the paper: bboe_table whose random forward expansions use beta_biased toward the sample (as bboe_directed's do)"));
   r.add(bundlePlanner("bboe_uni", "unidirectional", bboe_roles, "ablation: BBoE's strategy on one goal-biased forward tree"));
   // Db-RRT's search (Ortiz-Haro et al. 2024, without its trajectory optimisation), as the official
   // BBoE benchmark runs it: toward the goal, every untried edge in order of end distance (Alg. 3);

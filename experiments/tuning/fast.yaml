@@ -5,10 +5,12 @@ scenarios: [worlds/car_vh_1.yaml, worlds/car_vh_10.yaml, worlds/car_vh_2.yaml, w
 planners:
   - {name: bboe}
   - {name: bboe_table}
+  - {name: bboe_fast}
+  - {name: bboe_directed}
   - {name: gbrrt}
   - {name: ompl.rrt}
   - {name: ompl.sst}
   - {name: ompl.kpiece1}
 trials: 3
 time_limit_s: 10
-seed: 31
+seed: 37

@@ -17,6 +17,7 @@ import os
 import pathlib
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -240,8 +241,9 @@ def main():
     for line in skipped:
         print("  " + line)
     if failures:
-        print(f"\n{len(failures)} failed:\n" + "\n".join(failures))
+        print(f"\n{len(failures)} failed:\n" + "\n".join(failures) + f"\n(the scratch checkout is kept: {work})")
         return 1
+    shutil.rmtree(work)
     return 0
 
 

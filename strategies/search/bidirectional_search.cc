@@ -105,7 +105,8 @@ class BidirectionalSearch final : public TreeSearch {
       PhaseTimer t(run.stats.phases.nearest_neighbour_s);
       return tree.nearest(x);
     };
-    // Line 38: a new forward node enters the queue through the reverse nodes within r_k.
+    // Line 38: a new forward node enters the queue through its nearest reverse node, if within
+    // r, or through the best of those within r (queue_update).
     const auto enqueue = [&](int f, double r) {
       if (!update_nearest) return offer(f, bestThroughReverse(f, r, nullptr));
       const int y = nearestIn(reverse, forward.node(f).state);
@@ -123,7 +124,8 @@ class BidirectionalSearch final : public TreeSearch {
         if (auto e = run.extender.extend(reverse.node(x_near).state, x_near, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
           const int x_rev = reverse.add(x_near, *e);
           consumed.push_back(0);
-          // updatePriorityQueue (line 14): the forward nodes within r_k of the new reverse node.
+          // updatePriorityQueue (line 14): the nearest forward node, if within r_k, or every one
+          // within r_k, re-keyed through the new reverse node (queue_update).
           if (update_nearest) {
             const int f = nearestIn(forward, reverse.node(x_rev).state);
             if (system.distance(forward.node(f).state, reverse.node(x_rev).state) <= r_k) offer(f, keyThrough(f, x_rev));

@@ -109,21 +109,26 @@ def shell_blocks(page_text):
 
 
 def commands(lines):
-    """A block's commands: continuation lines joined, a loop or a quoted multi-line argument kept whole."""
+    """A block's commands: continuation lines joined with a space; a loop or a quoted multi-line
+    argument kept whole, its lines joined with newlines."""
     result, pending, continued = [], "", False
     for line in lines:
         if not pending and not line.strip():
             continue
-        pending = f"{pending}{' ' if continued else chr(10)}{line.strip() if continued else line}" if pending else line
+        if not pending:
+            pending = line
+        elif continued:
+            pending = f"{pending} {line.strip()}"
+        else:
+            pending = f"{pending}\n{line}"
         continued = pending.endswith("\\")
         if continued:
             pending = pending[:-1].rstrip()
             continue
-        text = pending.replace("\n", " ")
         opens_loop = re.match(r"\s*(for|while|until)\b", pending) and not re.search(r"\bdone\b", pending)
         if not complete(pending) or opens_loop:
             continue
-        result.append(pending if "\n" in pending else re.sub(r"\s+", " ", text).strip())
+        result.append(pending if "\n" in pending else re.sub(r"\s+", " ", pending).strip())
         pending = ""
     assert not pending, f"unterminated command: {pending}"
     return result

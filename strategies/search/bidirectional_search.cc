@@ -105,12 +105,16 @@ class BidirectionalSearch final : public TreeSearch {
       PhaseTimer t(run.stats.phases.nearest_neighbour_s);
       return tree.nearest(x);
     };
+    // queue_update=nearest: the node of `tree` nearest to x, or -1 when it lies beyond r.
+    const auto nearestWithin = [&](const SearchTree& tree, const State& x, double r) {
+      const int n = nearestIn(tree, x);
+      return system.distance(x, tree.node(n).state) <= r ? n : -1;
+    };
     // Line 38: a new forward node enters the queue through its nearest reverse node, if within
     // r, or through the best of those within r (queue_update).
     const auto enqueue = [&](int f, double r) {
       if (!update_nearest) return offer(f, bestThroughReverse(f, r, nullptr));
-      const int y = nearestIn(reverse, forward.node(f).state);
-      if (system.distance(forward.node(f).state, reverse.node(y).state) <= r) offer(f, keyThrough(f, y));
+      if (const int y = nearestWithin(reverse, forward.node(f).state, r); y >= 0) offer(f, keyThrough(f, y));
     };
 
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
@@ -127,8 +131,7 @@ class BidirectionalSearch final : public TreeSearch {
           // updatePriorityQueue (line 14): the nearest forward node, if within r_k, or every one
           // within r_k, re-keyed through the new reverse node (queue_update).
           if (update_nearest) {
-            const int f = nearestIn(forward, reverse.node(x_rev).state);
-            if (system.distance(forward.node(f).state, reverse.node(x_rev).state) <= r_k) offer(f, keyThrough(f, x_rev));
+            if (const int f = nearestWithin(forward, reverse.node(x_rev).state, r_k); f >= 0) offer(f, keyThrough(f, x_rev));
           } else {
             {
               PhaseTimer t(run.stats.phases.nearest_neighbour_s);

@@ -7,6 +7,8 @@ add_library(bboe_strategies STATIC
   ${selection_sources}
   search/search_tree.cc
   search/tree_search.cc
+  search/state_sampler.cc
+  search/goal_along_motion.cc
   search/unidirectional_search.cc
   search/bidirectional_search.cc
   search/rrt_star_search.cc
@@ -56,3 +58,7 @@ bboe_add_gtest(bboe_sst_test
 bboe_add_gtest(bboe_goal_connection_test
   SOURCES goal_connection/goal_connection_test.cc
   LIBS bboe_strategies bboe_validation)
+
+bboe_add_gtest(bboe_official_choices_test
+  SOURCES search/official_choices_test.cc
+  LIBS bboe_strategies)

@@ -1,7 +1,9 @@
 #include "strategies/monte_carlo_extender.h"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "framework/bundle/bundle_query.h"
 #include "framework/bundle/default_bundle.h"
@@ -12,19 +14,37 @@ namespace bboe {
 namespace {
 
 // Where the K (control, steps) pairs come from: sampled within bounds or from the action set,
-// or taken from random near edges of a bundle.
+// or taken from random near edges of a bundle (with replacement, or each node's untried ones).
 class ControlDraw {
  public:
-  ControlDraw(const System& system, const EdgeBundle* bundle, double theta)
-      : system_(system), query_(bundle ? std::optional<BundleQuery>(std::in_place, *bundle, system) : std::nullopt), theta_(theta) {}
+  ControlDraw(const System& system, const EdgeBundle* bundle, const MonteCarloOptions& options)
+      : system_(system),
+        query_(bundle ? std::optional<BundleQuery>(std::in_place, *bundle, system) : std::nullopt),
+        theta_(options.theta),
+        untried_cap_(static_cast<std::size_t>(options.untried_edges)) {}
 
-  // Called once per expansion, before the draws: the bundle's near edges of the node.
-  void beginExpansion(const State& node, TreeDirection direction) {
-    if (!query_ || query_->bundle().nonPoseDim() == 0) return;
-    query_->nearEdges(node, theta_, direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward, ws_);
+  // Called once per expansion, before the draws: the bundle's near edges of the node (index
+  // `node_index` in the tree of `direction`).
+  void beginExpansion(const State& node, int node_index, TreeDirection direction) {
+    untried_ = nullptr;
+    if (!query_) return;
+    const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
+    if (untried_cap_ > 0 && node_index >= 0) {
+      auto& lists = untried_by_node_[direction == TreeDirection::kForward ? 0 : 1];
+      if (lists.size() <= static_cast<std::size_t>(node_index)) lists.resize(static_cast<std::size_t>(node_index) + 1);
+      UntriedEdges& entry = lists[static_cast<std::size_t>(node_index)];
+      if (!entry.listed) {
+        nearEdges(node, edge_direction);
+        entry.edges.assign(ws_.near.begin(), ws_.near.begin() + static_cast<std::ptrdiff_t>(std::min(untried_cap_, ws_.near.size())));
+        entry.listed = true;
+      }
+      untried_ = &entry.edges;
+      return;
+    }
+    if (query_->bundle().nonPoseDim() != 0) nearEdges(node, edge_direction);
   }
-  // False when the bundle has no edge near the node.
-  bool draw(Rng& rng, Control& u, int& steps) const {
+  // False when no edge is left to draw from the node.
+  bool draw(Rng& rng, Control& u, int& steps) {
     if (!query_) {
       if (system_.actionGrid().empty()) {
         for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(system_.controlBounds().lower[i], system_.controlBounds().upper[i]);
@@ -35,20 +55,39 @@ class ControlDraw {
       return true;
     }
     const EdgeBundle& bundle = query_->bundle();
-    const bool every_edge = bundle.nonPoseDim() == 0;
-    const std::size_t candidates = every_edge ? bundle.size() : ws_.near.size();
-    if (candidates == 0) return false;
-    const std::size_t pick = rng.uniformIndex(candidates);
-    const std::size_t edge = every_edge ? pick : ws_.near[pick];
+    std::size_t edge = 0;
+    if (untried_) {
+      // Without replacement: the drawn edge leaves the node's list (order does not matter).
+      if (untried_->empty()) return false;
+      const std::size_t pick = rng.uniformIndex(untried_->size());
+      edge = (*untried_)[pick];
+      (*untried_)[pick] = untried_->back();
+      untried_->pop_back();
+    } else {
+      const bool every_edge = bundle.nonPoseDim() == 0;
+      const std::size_t candidates = every_edge ? bundle.size() : ws_.near.size();
+      if (candidates == 0) return false;
+      const std::size_t pick = rng.uniformIndex(candidates);
+      edge = every_edge ? pick : ws_.near[pick];
+    }
     u = bundle.control(edge);
     steps = bundle.steps(edge);
     return true;
   }
 
  private:
+  struct UntriedEdges {
+    bool listed = false;
+    std::vector<std::uint32_t> edges;
+  };
+  void nearEdges(const State& node, EdgeDirection direction) { query_->nearEdges(node, theta_, direction, ws_); }
+
   const System& system_;
   std::optional<BundleQuery> query_;  // none: controls are sampled
   double theta_;
+  std::size_t untried_cap_;
+  std::vector<UntriedEdges> untried_by_node_[2];  // forward, backward tree
+  std::vector<std::uint32_t>* untried_ = nullptr;  // this expansion's list, when drawing untried edges
   BundleQueryWorkspace ws_;
 };
 
@@ -58,17 +97,19 @@ class MonteCarloExtender final : public Extender {
       : options_(options),
         system_(*scenario.system),
         checker_(system_, scenario.world),
-        draw_(system_, bundle, options.theta) {}
+        draw_(system_, bundle, options) {}
 
-  std::optional<Expansion> extend(const State& node, int, const State& target, TreeDirection direction, ExtendRole,
-                                  Rng& rng, PlannerStatistics& stats) override {
+  std::optional<Expansion> extend(const State& node, int node_index, const State& target, TreeDirection direction,
+                                  ExtendRole role, Rng& rng, PlannerStatistics& stats) override {
     std::optional<Expansion> best;
     double best_distance = std::numeric_limits<double>::infinity();
     const double h = direction == TreeDirection::kForward ? system_.dt() : -system_.dt();
-    draw_.beginExpansion(node, direction);
+    draw_.beginExpansion(node, node_index, direction);
     Control u(system_.controlDim());
     int steps = 0;
-    for (int k = 0; k < options_.propagations; ++k) {
+    const int propagations =
+        role == ExtendRole::kRandom && options_.random_propagations > 0 ? options_.random_propagations : options_.propagations;
+    for (int k = 0; k < propagations; ++k) {
       // Drawing a control costs a few random numbers: untimed, like the tree bookkeeping.
       if (!draw_.draw(rng, u, steps)) break;
       std::optional<Expansion> motion = integrateChecked(checker_, ws_, node, u, steps, h, stats);
@@ -102,7 +143,12 @@ class MonteCarloExtenderFactory final : public ExtenderFactory {
       params.declare("propagations", &options_.propagations, 1, 100000,
                      "K: random near bundle edges whose (control, duration) is integrated from the node; the valid one ending closest is kept");
       params.declare("theta", &options_.theta, 0.0, 1e6, "near radius over the non-pose state components for the edges drawn");
+      params.declare("untried_edges", &options_.untried_edges, 0, 100000000,
+                     "n > 0: each node keeps its first n near edges and draws only those it has not tried (the official -EB "
+                     "planners: 3000); 0: draws with replacement");
     }
+    params.declare("random_propagations", &options_.random_propagations, 0, 100000,
+                   "K of the bidirectional search's random step (the official GBRRT: 1); 0: propagations");
   }
   void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }
   std::unique_ptr<Extender> make(const PlanningProblem& problem) const override {

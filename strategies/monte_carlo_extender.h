@@ -18,7 +18,14 @@ namespace bboe {
 
 struct MonteCarloOptions {
   int propagations = 10;  // K: the paper's "multiple propagations"
+  // K in the bidirectional search's random step (Alg. 1 line 28); 0: `propagations`. The official
+  // GBRRT tries one there (gbrrt.py plan_path, num_trials=1).
+  int random_propagations = 0;
   double theta = 0.1;     // the bundle-drawn variant's near radius over the non-pose components
+  // The bundle-drawn variant: 0 draws near edges with replacement. n > 0 keeps, per tree node,
+  // its first n near edges (ascending) and draws only those not yet tried from that node, as
+  // the official -EB planners do (gbrrt.py max_num_edges_per_node, 3000).
+  int untried_edges = 0;
 };
 
 enum class ControlSource { kSampled, kBundle };

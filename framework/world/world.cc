@@ -149,6 +149,15 @@ bool World::isValid(const Polygon& body) const {
   return !collides;
 }
 
+bool World::isFreePoint(const Point2& p) const {
+  if (!(p.x >= bounds_.min_x && p.x <= bounds_.max_x && p.y >= bounds_.min_y && p.y <= bounds_.max_y)) return false;
+  const Aabb point_box{p.x, p.y, p.x, p.y};
+  return !impl_->grid.anyOf(point_box, [&](int i) {
+    const ObstacleShape& shape = impl_->shapes[static_cast<std::size_t>(i)];
+    return CGAL::bounded_side_2(shape.vertices.begin(), shape.vertices.end(), toCgal(p), Kernel()) != CGAL::ON_UNBOUNDED_SIDE;
+  });
+}
+
 bool isSimplePolygon(const Polygon& polygon) {
   if (polygon.vertices.size() < 3) return false;
   std::vector<CgalPoint> points;

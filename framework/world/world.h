@@ -24,6 +24,9 @@ class World {
   // allowed) and no body touches or overlaps any obstacle (a shared point is a collision).
   bool isValid(const Footprint& footprint) const;
   bool isValid(const Polygon& body) const;
+  // A point inside the bounds and outside every obstacle (a point on an obstacle's boundary is
+  // not free): the official code's test of its random targets.
+  bool isFreePoint(const Point2& p) const;
 
   // The area of the obstacles inside the bounds (overlaps counted once), for scenario stats.
   double obstacleArea() const;

@@ -109,6 +109,16 @@ TEST(WorldTest, ClockwiseObstaclesAreNormalisedToCounterClockwise) {
   EXPECT_FALSE(world.isValid(box(0.2, 0.2, 0.4, 0.4)));
 }
 
+TEST(WorldTest, AFreePointIsInsideTheBoundsAndOutsideEveryObstacle) {
+  const World world(kBounds, {uShape()});
+  EXPECT_TRUE(world.isFreePoint({3, 2}));     // in the U's notch
+  EXPECT_FALSE(world.isFreePoint({1, 2}));    // in its solid arm
+  EXPECT_FALSE(world.isFreePoint({2, 2}));    // on its boundary
+  EXPECT_FALSE(world.isFreePoint({3, 1}));    // on the notch's floor
+  EXPECT_FALSE(world.isFreePoint({-11, 2}));  // outside the bounds
+  EXPECT_FALSE(world.isFreePoint({NAN, 2}));
+}
+
 TEST(WorldTest, IsSimplePolygonRejectsBowTiesAndDegenerateInput) {
   EXPECT_TRUE(isSimplePolygon(box(0, 0, 1, 1)));
   EXPECT_TRUE(isSimplePolygon(uShape()));

@@ -5,6 +5,7 @@
 #include <queue>
 #include <string>
 
+#include "strategies/search/goal_along_motion.h"
 #include "strategies/search/heuristic_radius.h"
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
@@ -25,6 +26,8 @@ struct BidirectionalOptions {
   // Which forward node a new reverse node re-keys, and which reverse node keys a new forward
   // node: the single nearest within r_k (the authors' code), or every one within r_k.
   std::string queue_update = "nearest";
+  std::string sampling = "uniform";  // declareSampling
+  double goal_steps_within = 0.0;    // declareGoalStepsWithin
 };
 
 class BidirectionalSearch final : public TreeSearch {
@@ -44,6 +47,8 @@ class BidirectionalSearch final : public TreeSearch {
     params_.declare("queue_update", &o_.queue_update, {"nearest", "radius"},
                     "a new node of one tree keys the single nearest node of the other within r_k (the authors' code), "
                     "or every one within r_k");
+    declareSampling(params_, &o_.sampling);
+    declareGoalStepsWithin(params_, &o_.goal_steps_within);
   }
 
  private:
@@ -55,7 +60,7 @@ class BidirectionalSearch final : public TreeSearch {
 
   void search(Run& run) override {
     const System& system = run.system;
-    const Aabb& bounds = run.scenario.world.bounds();
+    const StateSampler sample(system, run.scenario.world, o_.sampling);
     SearchTree forward(system, run.scenario.start);
     SearchTree reverse(system, run.scenario.goal.goal);
     std::priority_queue<QueueItem, std::vector<QueueItem>, std::greater<>> queue;
@@ -123,7 +128,7 @@ class BidirectionalSearch final : public TreeSearch {
 
       // Reverse search (lines 7-14).
       {
-        const State x_rand = sampleState(system, bounds, run.rng);
+        const State x_rand = sample(run.rng);
         const int x_near = nearestIn(reverse, x_rand);
         if (auto e = run.extender.extend(reverse.node(x_near).state, x_near, x_rand, TreeDirection::kBackward, ExtendRole::kExplore, run.rng, run.stats)) {
           const int x_rev = reverse.add(x_near, *e);
@@ -175,22 +180,23 @@ class BidirectionalSearch final : public TreeSearch {
         }
         if (!e_for) {
           ++run.stats.explore_steps;
-          const State x_rand = sampleState(system, bounds, run.rng);
+          const State x_rand = sample(run.rng);
           parent = nearestIn(forward, x_rand);
           e_for = run.extender.extend(forward.node(parent).state, parent, x_rand, TreeDirection::kForward, ExtendRole::kExplore, run.rng, run.stats);
         }
       }
       if (c_rand >= q || !e_for) {
         ++run.stats.random_steps;
-        const State x_rand = sampleState(system, bounds, run.rng);
+        const State x_rand = sample(run.rng);
         parent = nearestIn(forward, x_rand);
         e_for = run.extender.extend(forward.node(parent).state, parent, x_rand, TreeDirection::kForward, ExtendRole::kRandom, run.rng, run.stats);
       }
       if (e_for) {
+        const bool reaches_goal = reachesGoalAlong(system, run.scenario.goal, o_.goal_steps_within, forward.node(parent).state, *e_for);
         const int x_for = forward.add(parent, *e_for);
         queued_key.push_back(kNotQueued);
         popped_key.push_back(kNotQueued);
-        if (run.scenario.goal.contains(forward.node(x_for).state)) {
+        if (reaches_goal) {
           finish(run, forward, x_for);
           break;
         }

@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "framework/world/state_validity_checker.h"
@@ -81,6 +82,7 @@ struct RrtStarOptions {
   double max_near_radius = 1.0;
   double connect_tolerance = 0.2;
   bool continue_after_first = false;
+  std::string sampling = "uniform";
 };
 
 class RrtStarSearch final : public TreeSearch {
@@ -97,6 +99,7 @@ class RrtStarSearch final : public TreeSearch {
                     "a choose-parent or rewire propagation connects when it ends this close (System::distance) to its target");
     params_.declare("continue_after_first", &o_.continue_after_first,
                     "keep improving the solution until the termination instead of stopping at the first");
+    declareSampling(params_, &o_.sampling);
   }
 
  private:
@@ -110,12 +113,16 @@ class RrtStarSearch final : public TreeSearch {
 class RrtStarSearch::Growth {
  public:
   Growth(Run& run, const RrtStarOptions& options)
-      : run_(run), o_(options), tree_(run.system, run.scenario.start), checker_(run.system, run.scenario.world) {}
+      : run_(run),
+        o_(options),
+        sample_(run.system, run.scenario.world, options.sampling),
+        tree_(run.system, run.scenario.start),
+        checker_(run.system, run.scenario.world) {}
 
   // Extend, choose the parent, rewire, repair the solution branch.
   void iterate() {
     const bool toward_goal = run_.rng.uniform01() < o_.goal_bias;
-    const State target = toward_goal ? run_.scenario.goal.goal : sampleState(run_.system, run_.scenario.world.bounds(), run_.rng);
+    const State target = toward_goal ? run_.scenario.goal.goal : sample_(run_.rng);
     int parent;
     {
       PhaseTimer t(run_.stats.phases.nearest_neighbour_s);
@@ -251,6 +258,7 @@ class RrtStarSearch::Growth {
 
   Run& run_;
   const RrtStarOptions& o_;
+  const StateSampler sample_;
   SupersedingTree tree_;
   StateValidityChecker checker_;
   ValidityWorkspace ws_;

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "strategies/search/state_sampler.h"
@@ -28,6 +29,7 @@ struct SstOptions {
   double goal_bias = 0.05;
   double selection_radius = 0.2;
   double pruning_radius = 0.1;
+  std::string sampling = "uniform";
 };
 
 class SstSearch final : public TreeSearch {
@@ -38,18 +40,20 @@ class SstSearch final : public TreeSearch {
                     "delta_BN: the cheapest active node within this distance of the sample is extended (OMPL's default 0.2)");
     params_.declare("pruning_radius", &o_.pruning_radius, 0.0, 1e6,
                     "delta_s: witness radius; within it only the cheapest node stays active (OMPL's default 0.1)");
+    declareSampling(params_, &o_.sampling);
   }
 
  private:
   void search(Run& run) override {
     SearchTree tree(run.system, run.scenario.start);
+    const StateSampler sample(run.system, run.scenario.world, o_.sampling);
     std::vector<char> active{1};
     WitnessSet witnesses(run.system, o_.pruning_radius, run.scenario.start, 0);
     std::vector<int> near;
     for (std::uint64_t k = 1; !run.termination.shouldStop(k - 1); ++k) {
       run.stats.iterations = k;
       const bool toward_goal = run.rng.uniform01() < o_.goal_bias;
-      const State target = toward_goal ? run.scenario.goal.goal : sampleState(run.system, run.scenario.world.bounds(), run.rng);
+      const State target = toward_goal ? run.scenario.goal.goal : sample(run.rng);
       int parent;
       {
         PhaseTimer t(run.stats.phases.nearest_neighbour_s);

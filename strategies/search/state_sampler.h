@@ -1,19 +1,32 @@
 #pragma once
-// Uniform random states: (x, y) in the world's bounds, every other component in its bounds.
+// The random targets of the sampling tree searches (unidirectional, bidirectional, RRT*, SST).
+// Each declares the choice with declareSampling, so it reads the same everywhere.
+
+#include <string>
 
 #include "framework/core/random.h"
 #include "framework/core/types.h"
-#include "framework/geometry/polygon.h"
+#include "framework/planning/param_set.h"
+#include "framework/world/world.h"
 #include "systems/system.h"
 
 namespace bboe {
 
-inline State sampleState(const System& system, const Aabb& world, Rng& rng) {
-  State x(system.stateDim());
-  x[0] = rng.uniform(world.min_x, world.max_x);
-  x[1] = rng.uniform(world.min_y, world.max_y);
-  for (int i = 2; i < system.stateDim(); ++i) x[i] = rng.uniform(system.stateBounds().lower[i], system.stateBounds().upper[i]);
-  return x;
-}
+// "uniform": (x, y) uniform in the world's bounds, every other component uniform in its bounds.
+// "free_at_rest": the official BBoE code's get_random_point: (x, y) uniform in the bounds until
+// the point lies outside every (buffered) obstacle, every other component 0, so that a target
+// also asks the robot to come to rest.
+void declareSampling(ParamSet& params, std::string* sampling);
+
+class StateSampler {
+ public:
+  StateSampler(const System& system, const World& world, const std::string& sampling);
+  State operator()(Rng& rng) const;
+
+ private:
+  const System& system_;
+  const World& world_;
+  bool free_at_rest_;
+};
 
 }  // namespace bboe

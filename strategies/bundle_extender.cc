@@ -97,7 +97,8 @@ class BundleExtender final : public Extender {
         system_(*scenario.system),
         bundle_(bundle),
         query_(bundle, system_),
-        propagator_(system_, bundle, scenario.world) {
+        propagator_(system_, bundle, scenario.world),
+        integrate_backward_(options.reverse_propagation == "integrated") {
     const SelectionOptions selection = selectionOptionsOf(options);
     explore_ = makeEdgeSelection(roles.explore, selection);
     exploit_ = makeEdgeSelection(roles.exploit, selection);
@@ -159,8 +160,9 @@ class BundleExtender final : public Extender {
     EdgeMotion motion;
     {
       PhaseTimer t(stats.phases.collision_s);
-      motion = direction == TreeDirection::kForward ? propagator_.extend(edge, node, validity_ws_)
-                                                    : propagator_.extendBackward(edge, node, validity_ws_);
+      if (direction == TreeDirection::kForward) motion = propagator_.extend(edge, node, validity_ws_);
+      else if (integrate_backward_) motion = propagator_.integrateBackward(edge, node, validity_ws_);
+      else motion = propagator_.extendBackward(edge, node, validity_ws_);
     }
     stats.collision_checks += motion.valid_steps + 1;
     if (!motion.success()) return std::nullopt;
@@ -197,6 +199,7 @@ class BundleExtender final : public Extender {
   const EdgeBundle& bundle_;
   BundleQuery query_;
   EdgePropagator propagator_;
+  bool integrate_backward_;
   BundleQueryWorkspace ws_;
   ValidityWorkspace validity_ws_;
   std::unique_ptr<EdgeSelection> explore_, exploit_, exploit_alternative_, random_, reverse_;
@@ -235,6 +238,9 @@ class BundleExtenderFactory final : public ExtenderFactory {
     params.declare("skip_tried", &options_.skip_tried,
                    "rank only edges not yet tried from the node (every try marked, successes too), as the authors' code does");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
+    params.declare("reverse_propagation", &options_.reverse_propagation, {"placed", "integrated"},
+                   "a reverse-tree edge is placed to end at the node, or its control is integrated backward from the "
+                   "node (the official code)");
   }
 
   void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }

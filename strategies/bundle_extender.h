@@ -27,6 +27,10 @@ struct BundleExtenderOptions {
   std::map<std::string, double> strategy_reals;
   double theta = 0.1;  // beta_near radius over the non-pose coordinates
   bool skip_tried = false;  // exclude edges already tried from the node
+  // How a reverse-tree edge reaches the node: "placed" (the stored edge placed so that it ends
+  // there, starting at its own start state) or "integrated" (its control integrated backward
+  // in time from the node, as the official code's reverse tree does).
+  std::string reverse_propagation = "placed";
 };
 
 // Alg. 2 lines 5-7: one draw; true (beta_biased) with probability k_bias.

@@ -67,4 +67,17 @@ EdgeMotion EdgePropagator::extendBackward(std::size_t edge, const State& g, Vali
   return motion;
 }
 
+EdgeMotion EdgePropagator::integrateBackward(std::size_t edge, const State& g, ValidityWorkspace& ws) const {
+  EdgeMotion motion;
+  motion.steps = bundle_->steps(edge);
+  const Control u = bundle_->control(edge);
+  motion.state = g;
+  for (; motion.valid_steps < motion.steps; ++motion.valid_steps) {
+    const State previous = system_->stepBy(motion.state, u, -system_->dt());
+    if (!exact_.isValid(previous, ws)) break;
+    motion.state = previous;
+  }
+  return motion;
+}
+
 }  // namespace bboe

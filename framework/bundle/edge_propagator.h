@@ -47,6 +47,10 @@ class EdgePropagator {
   // Backward extension: the edge placed to end at g, its start checked exactly and its
   // trajectory with the inflated checker. `state` is the placed start.
   EdgeMotion extendBackward(std::size_t edge, const State& g, ValidityWorkspace& ws) const;
+  // Backward extension by integration: the edge's control integrated backward in time from g
+  // in double, every state checked exactly, stopping at the first invalid one. `state` is the
+  // start reached (the official code's reverse tree).
+  EdgeMotion integrateBackward(std::size_t edge, const State& g, ValidityWorkspace& ws) const;
 
   double inflation() const { return inflated_.inflation(); }
   const StateValidityChecker& exactChecker() const { return exact_; }

@@ -135,5 +135,40 @@ TEST(EdgePropagatorBackward, ChecksThePlacedStartAndTrajectory) {
   }
 }
 
+// The official code's reverse tree: the edge's control integrated backward from a node whose
+// speeds need not be the edge's. Its start, integrated forward again, comes back to the node
+// (RK4 is not exactly reversible: to 1e-6 over an edge), every state on the way is checked
+// exactly, and a collision stops it.
+TEST(EdgePropagatorBackward, IntegratesTheControlBackwardFromAnyNode) {
+  const auto system = testing::builtinSystem("unicycle");
+  const EdgeBundle bundle = generateBundle(*system, {300, 8});
+  const World world = testing::clutteredWorld(100, 5);
+  const EdgePropagator propagator(*system, bundle, world);
+  const StateValidityChecker exact(*system, world);
+  ValidityWorkspace ws;
+  SplitMix64 rng(4);
+  int successes = 0, failures = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const auto i = static_cast<std::size_t>(rng.uniformInt(0, 299));
+    State g = system->transform(bundle.endState(i), randomPose(rng));
+    for (int c = kPoseDim; c < g.size(); ++c) g[c] += rng.uniform(-0.05, 0.05);  // not the edge's own speeds
+    const EdgeMotion motion = propagator.integrateBackward(i, g, ws);
+    State x = motion.state;
+    for (int k = 0; k < motion.valid_steps; ++k) {
+      ASSERT_TRUE(exact.isValid(x, ws)) << "edge " << i << " step " << k;
+      x = system->step(x, bundle.control(i));
+    }
+    if (!motion.success()) {
+      ++failures;
+      continue;
+    }
+    ++successes;
+    EXPECT_LT(system->distance(x, g), 1e-6) << "edge " << i;
+    EXPECT_GT(system->distance(motion.state, placedStartBackward(*system, bundle, i, g)), 0.0) << "edge " << i;
+  }
+  EXPECT_GT(successes, 50);
+  EXPECT_GT(failures, 50);
+}
+
 }  // namespace
 }  // namespace bboe

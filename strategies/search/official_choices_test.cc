@@ -1,11 +1,13 @@
 // The official BBoE code's choices, offered as options (issue 26): free targets at rest, the
-// goal tested along a motion, one propagation in GBRRT's random step, and untried-edge draws.
+// goal tested along a motion, one propagation in GBRRT's random step, untried-edge draws, and
+// reverse edges integrated backward.
 // Each is off by default; each test shows the option doing what it says, and the default not.
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "framework/scenario/scenario.h"
+#include "strategies/bundle_extender.h"
 #include "strategies/monte_carlo_extender.h"
 #include "strategies/search/goal_along_motion.h"
 #include "strategies/search/state_sampler.h"
@@ -139,6 +141,46 @@ TEST(UntriedEdges, ANodeDrawsEachOfItsFirstNEdgesOnceThenNone) {
 
   const auto ours = monteCarlo(ControlSource::kBundle, scenario, {{"propagations", "2"}});
   for (int i = 0; i < 4; ++i) EXPECT_EQ(attemptsOfOneExpansion(*ours, scenario, ExtendRole::kExplore), 2u) << i;
+}
+
+// reverse_propagation=integrated: a reverse-tree expansion's new node is the node integrated
+// backward with the expansion's control, whatever the node's speeds (the tread speeds saturate,
+// so integrating it forward again need not come back exactly); the placed edge starts at the
+// edge's own start speeds instead.
+TEST(ReversePropagation, IntegratedReverseEdgesLeadBackToTheirNode) {
+  const Scenario scenario = shipped("official/treaded");
+  const System& system = *scenario.system;
+  for (const std::string how : {"integrated", "placed"}) {
+    std::unique_ptr<ExtenderFactory> factory = makeBundleExtenderFactory(
+        {.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "random_single"});
+    ParamSet params;
+    factory->declareParams(params);
+    params.set("reverse_propagation", how);
+    PlanningProblem problem;
+    problem.scenario = &scenario;
+    std::unique_ptr<Extender> extender = factory->make(problem);
+    Rng rng(2);
+    PlannerStatistics stats;
+    double worst = 0.0;
+    int expansions = 0;
+    for (int i = 0; i < 40; ++i) {
+      State node = scenario.goal.goal;
+      node[3] = rng.uniform(-1.0, 1.0);  // tread speeds no edge has exactly
+      node[4] = rng.uniform(-1.0, 1.0);
+      State target = node;
+      target[0] += rng.uniform(-3.0, 3.0);
+      target[1] -= rng.uniform(1.0, 3.0);
+      const auto e = extender->extend(node, -1, target, TreeDirection::kBackward, ExtendRole::kExplore, rng, stats);
+      if (!e) continue;
+      ++expansions;
+      State x = node;
+      for (int k = 0; k < e->steps; ++k) x = system.stepBy(x, e->control, -system.dt());
+      worst = std::max(worst, system.distance(x, e->new_state));
+    }
+    ASSERT_GT(expansions, 10) << how;
+    if (how == "integrated") EXPECT_EQ(worst, 0.0);
+    else EXPECT_GT(worst, 1e-3);
+  }
 }
 
 }  // namespace

@@ -238,6 +238,8 @@ class BundleExtenderFactory final : public ExtenderFactory {
     params.declare("skip_tried", &options_.skip_tried,
                    "rank only edges not yet tried from the node (every try marked, successes too), as the authors' code does");
     params.declare("theta", &options_.theta, 0.0, 1e6, "beta_near radius over the non-pose state components");
+  }
+  void declareBidirectionalParams(ParamSet& params) override {
     params.declare("reverse_propagation", &options_.reverse_propagation, {"placed", "integrated"},
                    "a reverse-tree edge is placed to end at the node, or its control is integrated backward from the "
                    "node (the official code)");

@@ -58,6 +58,9 @@ class ExtenderFactory {
  public:
   virtual ~ExtenderFactory() = default;
   virtual void declareParams(ParamSet& params) = 0;
+  // Parameters only a search with a reverse tree and a random step reads: the bidirectional
+  // search declares them beside declareParams', so no other planner lists them.
+  virtual void declareBidirectionalParams(ParamSet& /*params*/) {}
   // Planner::checkParams for the parameters it declared.
   virtual void checkParams(const System& /*system*/, const ParamSet& /*params*/) const {}
   // Planner::setup: work that reads only the problem's bundle and system.

@@ -147,8 +147,10 @@ class MonteCarloExtenderFactory final : public ExtenderFactory {
                      "n > 0: each node keeps its first n near edges and draws only those it has not tried (the official -EB "
                      "planners: 3000); 0: draws with replacement");
     }
+  }
+  void declareBidirectionalParams(ParamSet& params) override {
     params.declare("random_propagations", &options_.random_propagations, 0, 100000,
-                   "K of the bidirectional search's random step (the official GBRRT: 1); 0: propagations");
+                   "K of the random step (Alg. 1 line 28; the official GBRRT: 1); 0: propagations");
   }
   void checkParams(const System& system, const ParamSet& params) const override { refuseThetaWithoutNonPose(system, params); }
   std::unique_ptr<Extender> make(const PlanningProblem& problem) const override {

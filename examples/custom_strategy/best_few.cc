@@ -53,6 +53,10 @@ class FallbackFactory final : public ExtenderFactory {
     primary_->declareParams(params);
     fallback_->declareParams(fallback_params_);
   }
+  void declareBidirectionalParams(ParamSet& params) override {
+    primary_->declareBidirectionalParams(params);
+    fallback_->declareBidirectionalParams(fallback_params_);
+  }
   void checkParams(const System& system, const ParamSet& params) const override { primary_->checkParams(system, params); }
   void prepare(const PlanningProblem& problem) const override {
     primary_->prepare(problem);

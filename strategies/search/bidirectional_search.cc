@@ -49,6 +49,7 @@ class BidirectionalSearch final : public TreeSearch {
                     "or every one within r_k");
     declareSampling(params_, &o_.sampling);
     declareGoalStepsWithin(params_, &o_.goal_steps_within);
+    declareBidirectionalParams();
   }
 
  private:

@@ -92,6 +92,7 @@ std::unique_ptr<Extender> monteCarlo(ControlSource source, const Scenario& scena
   std::unique_ptr<ExtenderFactory> factory = makeMonteCarloExtenderFactory(source);
   ParamSet params;
   factory->declareParams(params);
+  factory->declareBidirectionalParams(params);
   for (const auto& [name, value] : settings) params.set(name, value);
   PlanningProblem problem;
   problem.scenario = &scenario;
@@ -155,6 +156,7 @@ TEST(ReversePropagation, IntegratedReverseEdgesLeadBackToTheirNode) {
         {.explore = "biased_skip_n", .exploit = "biased_skip_n", .exploit_alternative = "random", .random = "random_single"});
     ParamSet params;
     factory->declareParams(params);
+    factory->declareBidirectionalParams(params);
     params.set("reverse_propagation", how);
     PlanningProblem problem;
     problem.scenario = &scenario;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "strategies/search/goal_along_motion.h"
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
 #include "strategies/search/witness_set.h"
@@ -30,6 +31,7 @@ struct SstOptions {
   double selection_radius = 0.2;
   double pruning_radius = 0.1;
   std::string sampling = "uniform";
+  double goal_steps_within = 0.0;
 };
 
 class SstSearch final : public TreeSearch {
@@ -41,6 +43,7 @@ class SstSearch final : public TreeSearch {
     params_.declare("pruning_radius", &o_.pruning_radius, 0.0, 1e6,
                     "delta_s: witness radius; within it only the cheapest node stays active (OMPL's default 0.1)");
     declareSampling(params_, &o_.sampling);
+    declareGoalStepsWithin(params_, &o_.goal_steps_within);
   }
 
  private:
@@ -59,10 +62,10 @@ class SstSearch final : public TreeSearch {
         PhaseTimer t(run.stats.phases.nearest_neighbour_s);
         parent = bestNear(run.system, tree, active, target, near);
       }
-      const auto e = run.extender.extend(tree.node(parent).state, parent, target, TreeDirection::kForward,
+      auto e = run.extender.extend(tree.node(parent).state, parent, target, TreeDirection::kForward,
                                          toward_goal ? ExtendRole::kExploit : ExtendRole::kExplore, run.rng, run.stats);
       if (!e) continue;
-      if (run.scenario.goal.contains(e->new_state)) {
+      if (reachesGoalAlong(run.system, run.scenario.goal, o_.goal_steps_within, tree.node(parent).state, *e)) {
         finish(run, tree, tree.add(parent, *e));
         break;
       }

@@ -33,6 +33,8 @@ class TreeSearch : public Planner {
     PlanResult& result;
     bool sketch_trees;  // PlanningProblem::sketch_trees
   };
+  // For the bidirectional search's constructor: the extender's reverse-tree and random-step parameters.
+  void declareBidirectionalParams() { extender_->declareBidirectionalParams(params_); }
   // Grows the trees until solved or terminated; records the solution with finish().
   virtual void search(Run& run) = 0;
   // Fills the result's solution from the forward tree's node `goal_node`.

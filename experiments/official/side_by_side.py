@@ -87,8 +87,29 @@ def matches(run, planner, params):
 def summary(runs):
     times = [r.time for r in runs if r.solved]
     costs = [r.cost for r in runs if r.solved]
+    durations = [r.travel_time for r in runs if r.solved and r.travel_time is not None]
     return {"trials": len(runs), "successes": len(times), "mean": mean(times), "median": median(times),
-            "cost": mean(costs)}
+            "cost": mean(costs), "duration": mean(durations)}
+
+
+def our_cost(mine, column):
+    """Path length; on the car and treaded columns also the duration, the official cost there."""
+    if mine["cost"] != mine["cost"]:
+        return "-"
+    if column in KINODYNAMIC and mine["duration"] == mine["duration"]:
+        return f"{mine['cost']:.1f} m, {mine['duration']:.1f} s"
+    return f"{mine['cost']:.1f}"
+
+
+# The issue's test of agreement: BBoE ahead (ratio below 1) or behind alike, ratios within 0.15.
+AGREEMENT_TOLERANCE = 0.15
+
+
+def agrees(ours, reference):
+    if ours != ours or reference != reference:
+        return "-"
+    alike = (ours < 1) == (reference < 1) and abs(ours - reference) <= AGREEMENT_TOLERANCE
+    return "yes" if alike else "no"
 
 
 def fmt_time(x):
@@ -121,7 +142,7 @@ def build(runs, published, same_machine=None):
     by_column = {c: [r for r in runs if column_of(r.experiment) == c] for c in COLUMNS}
     out = []
     rerun = (same_machine or {}).get("from_logs", {})
-    out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost "
+    out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost (car, treaded: length, duration) "
                "| official: success | official: mean / median time (s) | official: mean cost | official here: success | official here: mean / median time (s) |")
     out.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for column in COLUMNS:
@@ -135,9 +156,9 @@ def build(runs, published, same_machine=None):
             official = official_row(names, column)
             rate, time, cost = cell(logged.get(official) if official else None)
             here_rate, here_time, _ = cell(rerun.get(column, {}).get(official) if official else None)
-            our_cost = "-" if mine["cost"] != mine["cost"] else f"{mine['cost']:.1f}"
+            cost_here = our_cost(mine, column)
             out.append(f"| {COLUMN_TITLES[column]} | {official or '(ours only)'} | {config_label(planner, row_params(params, column))} | "
-                       f"{fmt_rate(mine)} | {fmt_time(mine['mean'])} / {fmt_time(mine['median'])} | {our_cost} | "
+                       f"{fmt_rate(mine)} | {fmt_time(mine['mean'])} / {fmt_time(mine['median'])} | {cost_here} | "
                        f"{rate} | {time} | {cost} | {here_rate} | {here_time} |")
         for official in UNMATCHED_OFFICIAL:
             if official in logged:
@@ -146,10 +167,13 @@ def build(runs, published, same_machine=None):
 
     out.append("")
     out.append("BBoE against GBRRT within each implementation (mean time of the first solution, successful "
-               "trials; below 1: BBoE is faster; GBRRT-MC with 40 trials on the unicycle columns, GBRRT with 7 on the others):")
+               "trials; below 1: BBoE is faster; GBRRT-MC with 40 trials on the unicycle columns, GBRRT with 7 on the others). "
+               "A ratio of ours agrees when it is on the same side of 1 as the official code's and within "
+               f"{AGREEMENT_TOLERANCE} of it (the official code run here where it was, else the published one):")
     out.append("")
-    out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | official here: BBoE / GBRRT-MC | BBoE leads in both? |")
-    out.append("|---|---|---|---|---|---|")
+    out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | official here: BBoE / GBRRT | "
+               "bboe agrees? | bboe_official agrees? |")
+    out.append("|---|---|---|---|---|---|---|")
     for column in COLUMNS:
         if not by_column[column]:
             continue
@@ -159,13 +183,15 @@ def build(runs, published, same_machine=None):
         logged = published["from_logs"].get(column, {})
         gbrrt_row = official_row(("GBRRT-MC", "GBRRT"), column)
         theirs = (logged["BBoE"]["mean_time_s"] / logged[gbrrt_row]["mean_time_s"]) if "BBoE" in logged and gbrrt_row in logged else float("nan")
-        ours = bboe["mean"] / gbrrt["mean"] if gbrrt["mean"] == gbrrt["mean"] and gbrrt["mean"] > 0 else float("nan")
+        valid = gbrrt["mean"] == gbrrt["mean"] and gbrrt["mean"] > 0
+        ours = bboe["mean"] / gbrrt["mean"] if valid else float("nan")
+        ours_official = tried["mean"] / gbrrt["mean"] if valid else float("nan")
         here = rerun.get(column, {})
-        theirs_here = (here["BBoE"]["mean_time_s"] / here["GBRRT-MC"]["mean_time_s"]) if "BBoE" in here and "GBRRT-MC" in here else float("nan")
+        theirs_here = (here["BBoE"]["mean_time_s"] / here[gbrrt_row]["mean_time_s"]) if "BBoE" in here and gbrrt_row in here else float("nan")
         reference = theirs_here if theirs_here == theirs_here else theirs
-        both = "-" if ours != ours or reference != reference else ("yes" if ours < 1 and reference < 1 else "no")
         out.append(f"| {COLUMN_TITLES[column]} | {ratio(bboe['mean'], gbrrt['mean'])} | {ratio(tried['mean'], gbrrt['mean'])} | "
-                   f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {'-' if theirs_here != theirs_here else f'{theirs_here:.2f}'} | {both} |")
+                   f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {'-' if theirs_here != theirs_here else f'{theirs_here:.2f}'} | "
+                   f"{agrees(ours, reference)} | {agrees(ours_official, reference)} |")
     return "\n".join(out) + "\n"
 
 

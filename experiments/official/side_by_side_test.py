@@ -51,14 +51,14 @@ class SideBySideTest(unittest.TestCase):
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | 0."))
         self.assertIn("| 0.25 |", ratio_row)   # ours: 0.2 / 0.8
         self.assertIn("| 0.50 |", ratio_row)   # theirs: 0.2 / 0.4
-        self.assertTrue(ratio_row.rstrip().endswith("yes |"))
+        self.assertTrue(ratio_row.rstrip().endswith("| no | - |"))  # 0.25 against 0.50: same side, 0.25 apart
         # The official code rerun here, where given, decides the verdict.
         rerun = {"from_logs": {"hard": {
             "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.5, "median_time_s": 0.4, "mean_cost": 1.0},
             "GBRRT-MC": {"trials": 50, "successes": 50, "mean_time_s": 0.4, "median_time_s": 0.3, "mean_cost": 1.0}}}}
         text = side_by_side.build(runs, PUBLISHED, rerun)
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | 0."))
-        self.assertIn("| 1.25 | no |", ratio_row)
+        self.assertIn("| 1.25 | no | - |", ratio_row)
         self.assertIn("| 100 % (50/50) | 0.500 / 0.400 |", next(l for l in text.splitlines() if l.startswith("| Hard tier | BBoE | bboe |")))
 
     def test_kinodynamic_columns_compare_with_plain_gbrrt_at_seven_trials(self):
@@ -70,7 +70,27 @@ class SideBySideTest(unittest.TestCase):
         text = side_by_side.build(runs, published)
         self.assertIn("| Car with trailer | GBRRT | gbrrt[propagations=7] |", text)
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Car with trailer | 3."))
-        self.assertIn("| 0.50 | - | no |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
+        self.assertIn("| 0.50 | - | no | - |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
+
+
+    def test_agreement_needs_the_same_side_of_one_and_ratios_within_the_tolerance(self):
+        self.assertEqual(side_by_side.agrees(0.60, 0.50), "yes")
+        self.assertEqual(side_by_side.agrees(0.70, 0.50), "no")    # 0.20 apart
+        self.assertEqual(side_by_side.agrees(1.05, 0.95), "no")    # either side of 1
+        self.assertEqual(side_by_side.agrees(1.30, 1.20), "yes")   # behind alike
+        self.assertEqual(side_by_side.agrees(float("nan"), 0.5), "-")
+
+    def test_kinodynamic_costs_show_the_duration_beside_the_length(self):
+        runs = [Run("treaded", "bboe", "bboe", BBOE, True, 0.2, 50.0, travel_time=30.0),
+                Run("treaded", "gbrrt", "gbrrt", {"propagations": 7}, True, 0.1, 60.0, travel_time=40.0)]
+        text = side_by_side.build(runs, {"from_logs": {}})
+        self.assertIn("| 50.0 m, 30.0 s |", next(l for l in text.splitlines() if l.startswith("| Treaded vehicle | BBoE | bboe |")))
+        # The official code rerun here, for a kinodynamic column, is read under its GBRRT row.
+        rerun = {"from_logs": {"treaded": {
+            "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.3, "median_time_s": 0.3, "mean_cost": 1.0},
+            "GBRRT": {"trials": 50, "successes": 50, "mean_time_s": 0.2, "median_time_s": 0.2, "mean_cost": 1.0}}}}
+        ratio_row = next(l for l in side_by_side.build(runs, {"from_logs": {}}, rerun).splitlines() if l.startswith("| Treaded vehicle | 2."))
+        self.assertIn("| - | 1.50 | no | - |", ratio_row)  # ours 2.00 against 1.50 here: behind alike, 0.5 apart
 
 
 if __name__ == "__main__":

@@ -18,6 +18,13 @@
 # official iteration caps (10 000 per tier trial, 100 000 for BoE and on the fixed world) bind
 # only for its Db-RRT planners; db_rrt runs under the 5 s budget alone (Db-RRT-C is not built:
 # its trees connect with an unrepaired seam, which no validated path can have).
+#
+# The official code's own choices (issue 26; paper/official_benchmark/README.md): every sampling
+# planner draws free positions (sampling: free_at_rest; the yaw it sets to 0 weighs nothing in
+# official_unicycle's distance) and tests the goal along a motion that ends within 3.0 of it
+# (goal_steps_within: 3); GBRRT's random step tries one propagation (random_propagations: 1);
+# GBRRT-EB draws each node's untried edges (untried_edges: 3000); bboe_official integrates its
+# reverse edges backward (reverse_propagation: integrated).
 name: official_table2
 scenarios:
   - {path: scenarios/official/unicycle.yaml, trials: 50}
@@ -62,22 +69,22 @@ scenarios:
   - scenarios/official/tiers/very_hard_85390.yaml
   - scenarios/official/tiers/very_hard_90499.yaml
 planners:
-  - {name: bboe, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  # The authors' choices beside the paper's (tried-edge marks, single pops, their reverse tree).
-  - {name: bboe_official, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  - {name: bboe_table, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  - {name: gbrrt, params: {propagations: [10, 20, 40], delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  - {name: gbrrt_eb, params: {propagations: 40, delta_hr: 7, gamma: 14, p_exploit: 0.8}}
-  - {name: rrt, params: {propagations: 40, goal_bias: 0.05}}
-  - {name: rrt_eb, params: {propagations: 40, goal_bias: 0.05}}
+  - {name: bboe, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8, sampling: free_at_rest, goal_steps_within: 3}}
+  # The authors' planner: tried-edge marks, single pops, their reverse tree, integrated backward.
+  - {name: bboe_official, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8, sampling: free_at_rest, goal_steps_within: 3, reverse_propagation: integrated}}
+  - {name: bboe_table, params: {N: 5, k_bias: 0.85, delta_hr: 7, gamma: 14, p_exploit: 0.8, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: gbrrt, params: {propagations: [10, 20, 40], delta_hr: 7, gamma: 14, p_exploit: 0.8, random_propagations: 1, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: gbrrt_eb, params: {propagations: 40, delta_hr: 7, gamma: 14, p_exploit: 0.8, random_propagations: 1, untried_edges: 3000, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: rrt, params: {propagations: 40, goal_bias: 0.05, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: rrt_eb, params: {propagations: 40, goal_bias: 0.05, sampling: free_at_rest, goal_steps_within: 3}}
   # SST: best-near radius 5 m (the scripts' best_near_radius), witness radius 0.5 m (its default).
-  - {name: sst, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
-  - {name: sst_eb, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5}}
-  - {name: boe, params: {goal_bias: 0.05}}
+  - {name: sst, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: sst_eb, params: {propagations: 40, goal_bias: 0.05, selection_radius: 5.0, pruning_radius: 0.5, sampling: free_at_rest, goal_steps_within: 3}}
+  - {name: boe, params: {goal_bias: 0.05, sampling: free_at_rest, goal_steps_within: 3}}
   # The official BoE (best-first): witness radius 0.5 m on the tiers, 2.0 m on the fixed world.
   - {name: boe_official, params: {goal_select: 0.05, witness_radius: [0.5, 2.0]}}
   # Db-RRT-F: delta_disc 1.0 m, the minimum spacing between nodes.
-  - {name: db_rrt, params: {goal_bias: 0.05, min_spacing: 1.0}}
+  - {name: db_rrt, params: {goal_bias: 0.05, min_spacing: 1.0, sampling: free_at_rest, goal_steps_within: 3}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.
   - {name: ompl.rrt}
 trials: 5

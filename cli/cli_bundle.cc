@@ -63,6 +63,8 @@ int runGenerate(const GenerateArguments& args, const CliContext& ctx) {
                                                    ? ctx.systems->makeDefault(args.system)
                                                    : ctx.systems->makeFromModelFile(args.system, args.model);
   BundleGenerationOptions options{args.edges, args.seed, {}};
+  // The model's share of starts at the speed bounds (the official bundles'), as its default bundle has.
+  options.extreme_fractions = system->description().bundle_extreme_fractions;
   if (!args.duration_steps.empty()) {
     options.min_steps = args.duration_steps[0];
     options.max_steps = args.duration_steps[1];

@@ -120,6 +120,14 @@ void readSharedModelValues(const ModelReader& model, SystemDescription& descript
     if (edges != std::floor(edges) || edges > 1e8) model.fail("bundle_edges", fmt::format("{} is not a whole number up to 1e8", edges));
     description.bundle_edges = static_cast<std::size_t>(edges);
   }
+  if (model.has("bundle_extreme_fractions")) {
+    constexpr int kPoseComponents = 3;  // x, y, yaw: every other component has a share
+    description.bundle_extreme_fractions = model.numbers(
+        "bundle_extreme_fractions", static_cast<std::size_t>(dim - kPoseComponents), NumberRange::kNonNegative);
+    for (const double f : description.bundle_extreme_fractions) {
+      if (f > 1.0) model.fail("bundle_extreme_fractions", fmt::format("{} is not a share between 0 and 1", f));
+    }
+  }
   if (model.has("integrator")) {
     const std::string integrator = model.text("integrator");
     if (integrator != "rk4" && integrator != "euler") model.fail("integrator", "expected rk4 or euler");

@@ -91,7 +91,7 @@ TEST_P(MissingKeyTest, EveryModelKeyIsRequired) {
   const SystemEntry& entry = *systemRegistry().find(GetParam());
   // Kept so dynobench's car1_v0.yaml loads as is; it only feeds dynobench's time heuristic.
   const std::set<std::string> unused = {"max_angular_vel"};
-  const std::set<std::string> optional = {"action_grid", "bundle_edges", "integrator"};
+  const std::set<std::string> optional = {"action_grid", "bundle_edges", "bundle_extreme_fractions", "integrator"};
   const YAML::Node defaults = YAML::Load(std::string(entry.default_model_yaml));
   for (const auto& item : defaults) {
     const std::string key = item.first.as<std::string>();

@@ -117,6 +117,8 @@ std::uint64_t System::parameterHash() const {
   for (int i : d_.saturated_indices) hashBytes(hash, &i, sizeof i);
   hashBytes(hash, &d_.integrator, sizeof d_.integrator);
   hashBytes(hash, &d_.bundle_edges, sizeof d_.bundle_edges);
+  // Only when set, so that the models without it keep their hash and their cached bundles.
+  for (const double f : d_.bundle_extreme_fractions) hashDouble(hash, f);
   for (const std::vector<double>& values : d_.action_grid) {
     const std::size_t count = values.size();
     hashBytes(hash, &count, sizeof count);

@@ -45,6 +45,10 @@ struct SystemDescription {
   std::vector<int> saturated_indices;
   // How many edges the default bundle samples (model key `bundle_edges`).
   std::size_t bundle_edges = kDefaultBundleEdges;
+  // Per non-pose state component, the share of the default bundle's edge starts placed exactly
+  // at one of its bounds (either, at even odds), the rest uniform (model key
+  // `bundle_extreme_fractions`; the official bundles: 0.1 of each speed). Empty: all uniform.
+  std::vector<double> bundle_extreme_fractions;
   // The robot's discrete action set, if it has one (model key `action_grid`): the Monte-Carlo
   // planners then draw controls from it, and the default bundle is the set itself, one edge
   // per action. Empty: any control within bounds.

@@ -1,4 +1,6 @@
-# Same-machine run of the OFFICIAL BBoE implementation (Python + Numba), BBoE and GBRRT-MC only.
+# Same-machine run of the OFFICIAL BBoE implementation (Python + Numba), BBoE and GBRRT(-MC) only:
+# the unicycle columns on 2026-12-16 (this header), the car and treaded columns on 2026-12-19 (the
+# block before from_logs).
 #
 # ONLY NUMBERS ARE HERE. The official code was rebuilt and run outside this repository, under
 # /tmp/official_code/ (never copied into /work/main, never committed); this file holds only the
@@ -68,7 +70,35 @@
 #     medium: BBoE mean 0.0914 median 0.0814; GBRRT-MC mean 0.1658 median 0.1441
 #     hard: BBoE mean 0.1459 median 0.1043; GBRRT-MC mean 0.3172 median 0.1714
 #     very_hard: BBoE mean 0.2847 median 0.1587; GBRRT-MC mean 0.6708 median 0.3670
+# The car and treaded columns, 2026-12-19 (issue 26). Rebuilt the same way under /tmp/official_code2/
+#   (never in this repository), every file verbatim (character count equal to read_file's
+#   total_chars, commit 9dfbbbc): src/utils.py, gbrrt.py, bboe.py, rrt.py, Environments.py,
+#   edge_bundle.py, Agents/__init__.py, Agents/TreadedVehicle.py, Agents/CarWithTrailer.py,
+#   Agents/UniCycle.py and Agents/QuadCopter6D.py (imported by __init__.py), kd_tree_treaded.py,
+#   kd_tree_car_with_trailer.py, mapf_env_square_agent_treaded.py,
+#   mapf_env_square_agent_car_with_trailer.py, tools/generate_edge_bundles.py. Not rebuilt: sst.py,
+#   db_rrt*.py, BoE.py. Bundles from the repository's own generator at its defaults (100 000 edges,
+#   seed 7, ~7 s each): `generate_edge_bundles.py --bundle treaded` (SHA-256 7023850e...af22d39),
+#   `--bundle cwt` (66a703ef...2d633); not compared with the shipped binaries, which read_file cannot read.
+# Trial scripts = modified copies of compare_treaded.py and compare_car_with_trailer.py keeping only
+#   the GBRRT and BBoE blocks and their warm-up entries, arguments unchanged (treaded: delta_reach 1.0
+#   for both, as published), seeds 0..49, 5 s, 50 000 of the 100 000 edges (seed 42), plus a JSON
+#   dump of each trial (time, cost, tree sizes). Wall time: treaded 157.7 s, car 75.8 s, run one after
+#   the other (22:33-22:47 UTC) while this session's C++ work shared the machine (load ~2.3-2.5 on 2
+#   cores), so absolute times carry contention; both planners of a column shared it alike, trial by trial.
+# Results (over successful trials; the cost is duration, the official one):
+#   treaded: BBoE 50/50, mean 1.302 s, median 0.937, cost 30.06, median trees 973 forward / 334 reverse;
+#            GBRRT 47/50 (seeds 10, 30, 37 out of time), mean 1.505, median 1.241, cost 46.15, trees 2252 / 764.
+#   car:     BBoE 50/50, mean 0.507, median 0.402, cost 41.88, trees 1100 / 510;
+#            GBRRT 50/50, mean 0.827, median 0.586, cost 50.89, trees 1233 / 582.
+#   Costs and successes agree with the published logs (treaded 29.7 and 46.6, car 41.9 and 50.9).
 from_logs:
+  treaded:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 1.302, median_time_s: 0.937, mean_cost: 30.060}
+    GBRRT: {trials: 50, successes: 47, mean_time_s: 1.505, median_time_s: 1.241, mean_cost: 46.153}
+  car_with_trailer:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.507, median_time_s: 0.402, mean_cost: 41.878}
+    GBRRT: {trials: 50, successes: 50, mean_time_s: 0.827, median_time_s: 0.586, mean_cost: 50.886}
   unicycle:
     BBoE: {trials: 50, successes: 50, mean_time_s: 0.169, median_time_s: 0.150, mean_cost: 199.960}
     GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.417, median_time_s: 0.365, mean_cost: 192.780}

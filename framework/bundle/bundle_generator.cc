@@ -45,6 +45,14 @@ void requireFiniteSamplingBounds(const System& system) {
   }
 }
 
+// A start component: uniform in [lower, upper], or, with the option's share, one of the bounds.
+// Without extreme fractions it draws exactly as before they existed, so older bundles stay the same.
+double startComponent(const BundleGenerationOptions& options, int component, double lower, double upper, SplitMix64& rng) {
+  const double extreme = options.extreme_fractions.empty() ? 0.0 : options.extreme_fractions[static_cast<std::size_t>(component)];
+  if (extreme > 0.0 && rng.uniform01() < extreme) return rng.uniform01() < 0.5 ? lower : upper;
+  return rng.uniform(lower, upper);
+}
+
 // Samples edge `index` from its own stream until its motion stays within bounds, appending it.
 void generateEdge(const System& system, const BundleGenerationOptions& options, std::size_t index, GeneratedChunk& out) {
   SplitMix64 rng = SplitMix64::forElement(options.seed, index);
@@ -54,7 +62,7 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
   for (int attempt = 0; attempt < kMaxAttemptsPerEdge; ++attempt) {
     out.trajectory.resize(trajectory_mark);
     State x = State::Zero(system.stateDim());
-    for (int c = kPoseDim; c < system.stateDim(); ++c) x[c] = rng.uniform(sb.lower[c], sb.upper[c]);
+    for (int c = kPoseDim; c < system.stateDim(); ++c) x[c] = startComponent(options, c - kPoseDim, sb.lower[c], sb.upper[c], rng);
     Control u(system.controlDim());
     if (options.control_grid.empty()) {
       for (int c = 0; c < system.controlDim(); ++c) u[c] = rng.uniform(cb.lower[c], cb.upper[c]);
@@ -87,6 +95,9 @@ void generateEdge(const System& system, const BundleGenerationOptions& options, 
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options) {
   requireFiniteSamplingBounds(system);
+  if (!options.extreme_fractions.empty() && options.extreme_fractions.size() != static_cast<std::size_t>(system.stateDim() - kPoseDim)) {
+    throw InputError(system.name(), "bundle_extreme_fractions", "needs one share per non-pose state component");
+  }
   if (options.min_steps != 0 || options.max_steps != 0) {
     if (options.min_steps < 1 || options.max_steps < options.min_steps) {
       throw InputError("--duration-steps", "", fmt::format("needs 1 <= min <= max, got {} {}", options.min_steps, options.max_steps));

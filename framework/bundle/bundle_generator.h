@@ -29,6 +29,9 @@ struct BundleGenerationOptions {
   // official 1 000-edge library: its 190 actions for 0.1 to 1.0 s.)
   int min_steps = 0;
   int max_steps = 0;
+  // Per non-pose state component, the share of edge starts placed exactly at one of its bounds
+  // (SystemDescription::bundle_extreme_fractions); empty: every start uniform.
+  std::vector<double> extreme_fractions;
 };
 
 BundleColumns generateBundleColumns(const System& system, const BundleGenerationOptions& options);

@@ -35,6 +35,41 @@ TEST_P(BundleGeneratorTest, SeedsGiveDifferentBundles) {
   EXPECT_NE(a.end, b.end);
 }
 
+// The official bundles' starts (issue 26, row G): a share of each speed exactly at a bound.
+TEST(BundleGeneratorExtremes, PutsTheGivenShareOfStartsAtTheBounds) {
+  const auto system = testing::builtinSystem("treaded_vehicle");
+  BundleGenerationOptions options{4000, 5};
+  options.extreme_fractions = {0.3, 0.0};
+  const EdgeBundle bundle = generateBundle(*system, options);
+  const StateBounds& bounds = system->stateBounds();
+  int at_bound[2] = {0, 0};
+  int lower = 0;
+  for (std::size_t i = 0; i < bundle.size(); ++i) {
+    const State x = bundle.startState(i);
+    for (int c = 0; c < 2; ++c) {
+      const bool low = x[3 + c] == bounds.lower[3 + c];
+      at_bound[c] += low || x[3 + c] == bounds.upper[3 + c] ? 1 : 0;
+      lower += c == 0 && low ? 1 : 0;
+    }
+  }
+  // 30 % of 4000 starts drawn at a bound; a few resampled away when their motion left the bounds.
+  EXPECT_GT(at_bound[0], 1000);
+  EXPECT_LT(at_bound[0], 1400);
+  EXPECT_GT(lower, at_bound[0] / 3);  // both bounds, at even odds
+  EXPECT_LT(lower, at_bound[0] * 2 / 3);
+  EXPECT_EQ(at_bound[1], 0);
+  // Without the option the draws are those of before it existed: no start at a bound.
+  const EdgeBundle uniform = generateBundle(*system, {4000, 5});
+  int uniform_at_bound = 0;
+  for (std::size_t i = 0; i < uniform.size(); ++i) {
+    const State x = uniform.startState(i);
+    uniform_at_bound += x[3] == bounds.lower[3] || x[3] == bounds.upper[3] ? 1 : 0;
+  }
+  EXPECT_EQ(uniform_at_bound, 0);
+  options.extreme_fractions = {0.1};
+  EXPECT_THROW(generateBundle(*system, options), InputError);
+}
+
 TEST_P(BundleGeneratorTest, EdgesAreTheIntegratedMotionOfTheirControl) {
   const EdgeBundle bundle = generateBundle(*system_, {500, 7});
   ASSERT_EQ(bundle.size(), 500u);

@@ -31,8 +31,10 @@ std::filesystem::path bundleCacheDirectory() {
 }
 
 BundleGenerationOptions defaultBundleOptions(const System& system) {
-  if (system.actionGrid().empty()) return {system.description().bundle_edges, kDefaultBundleSeed, {}};
-  return {actionCount(system.actionGrid()), kDefaultBundleSeed, system.actionGrid()};
+  BundleGenerationOptions options{system.description().bundle_edges, kDefaultBundleSeed, {}};
+  if (!system.actionGrid().empty()) options = {actionCount(system.actionGrid()), kDefaultBundleSeed, system.actionGrid()};
+  options.extreme_fractions = system.description().bundle_extreme_fractions;
+  return options;
 }
 
 // The parameter hash covers the action grid, so a grid's bundle never stands for another's.

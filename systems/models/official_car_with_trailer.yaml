@@ -23,4 +23,8 @@ edge_duration_steps: [1, 10]
 near_scales: [4.0, 1.0471975511965976, 3.141592653589793]
 # The official planners use a fixed random half of a 100 000-edge bundle: 50 000 edges.
 bundle_edges: 50000
+# The official bundle's starts: 10 % of speeds and of steering angles exactly at a bound (either,
+# at even odds), 5 % of trailer angles, the rest uniform (tools/generate_edge_bundles.py,
+# _sample_with_extremes).
+bundle_extreme_fractions: [0.1, 0.1, 0.05]
 action_grid: ~

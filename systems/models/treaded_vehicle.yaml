@@ -16,4 +16,7 @@ edge_duration_steps: [1, 10]
 # The official kd-tree ball of radius 0.1 over (v_left / 5, v_right / 5).
 near_scales: [5.0, 5.0]
 bundle_edges: 50000
+# The official bundle's starts: 10 % of each tread speed exactly at a bound (either, at even
+# odds), the rest uniform (tools/generate_edge_bundles.py, _sample_with_extremes).
+bundle_extreme_fractions: [0.1, 0.1]
 action_grid: ~

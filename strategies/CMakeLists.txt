@@ -11,6 +11,7 @@ add_library(bboe_strategies STATIC
   search/goal_along_motion.cc
   search/unidirectional_search.cc
   search/bidirectional_search.cc
+  search/connect_search.cc
   search/rrt_star_search.cc
   search/sst_search.cc
   search/best_first_search.cc
@@ -62,3 +63,7 @@ bboe_add_gtest(bboe_goal_connection_test
 bboe_add_gtest(bboe_official_choices_test
   SOURCES search/official_choices_test.cc
   LIBS bboe_strategies)
+
+bboe_add_gtest(bboe_connect_search_test
+  SOURCES search/connect_search_test.cc
+  LIBS bboe_strategies bboe_validation)

@@ -59,6 +59,11 @@ void registerBuiltinPlanners(PlannerRegistry& r) {
                       {.explore = "random", .exploit = "biased_skip_n", .exploit_alternative = "biased_skip_n", .random = "random"},
                       "Db-RRT's search (the official Db-RRT-F): focused and randomized expansion over untried edges, min_spacing between nodes",
                       {{"N", "1"}, {"skip_tried", "true"}, {"min_spacing", "0.2"}}));
+  // Db-RRT-C (the same paper, Sec. IV.D.a; the official db_rrt_c.py): both trees expand by Alg. 4
+  // (every untried edge in random order, the first valid kept), the seam closed and re-checked.
+  r.add(bundlePlanner("db_rrt_c", "connect", {.explore = "random", .exploit = "random", .exploit_alternative = "random", .random = "random"},
+                      "Db-RRT-C: bidirectional Db-RRT whose trees connect within delta_disc, the seam closed by an optimised steer and the path re-checked",
+                      {{"N", "1"}, {"skip_tried", "true"}}));
   r.add(bundlePlanner("boe", "unidirectional", boe, "BoE: one goal-biased forward tree, every near edge propagated"));
   r.add(bundlePlanner("bboe_no_strategy", "bidirectional", no_strategy, "ablation: bidirectional, best of K = 100 random near edges"));
   r.add(bundlePlanner("bboe_uni_no_strategy", "unidirectional", no_strategy, "ablation: unidirectional, best of K = 100 random near edges"));

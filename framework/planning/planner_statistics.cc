@@ -28,6 +28,12 @@ nlohmann::json PlannerStatistics::toJson() const {
     if (rank0_tries_by_role[r] > 0) by_role[kRank0Roles[r]] = {{"tries", rank0_tries_by_role[r]}, {"failures", rank0_failures_by_role[r]}};
   }
   if (!by_role.empty()) j["rank0_by_role"] = std::move(by_role);
+  // Only for connecting searches, so that every other planner's files stay as they were.
+  if (seam_connections > 0) {
+    j["seam_connections"] = seam_connections;
+    j["seams_closed"] = seams_closed;
+    j["time_to_first_connection_s"] = time_to_first_connection_s;
+  }
   if (!cost_over_time.empty()) {
     nlohmann::json samples = nlohmann::json::array();
     for (const CostSample& s : cost_over_time) samples.push_back({s.time_s, s.cost});
@@ -59,6 +65,9 @@ PlannerStatistics PlannerStatistics::fromJson(const nlohmann::json& j) {
   read("time_selection_s", s.phases.selection_s);
   read("time_propagation_s", s.phases.propagation_s);
   read("time_collision_s", s.phases.collision_s);
+  read("seam_connections", s.seam_connections);
+  read("seams_closed", s.seams_closed);
+  read("time_to_first_connection_s", s.time_to_first_connection_s);
   if (j.contains("rank0_by_role") && j["rank0_by_role"].is_object()) {
     for (std::size_t r = 0; r < kRank0Roles.size(); ++r) {
       const auto it = j["rank0_by_role"].find(kRank0Roles[r]);

@@ -43,6 +43,12 @@ struct PlannerStatistics {
   static constexpr std::array<const char*, 4> kRank0Roles = {"forward_explore", "forward_exploit", "forward_random", "reverse"};
   std::array<std::uint64_t, 4> rank0_tries_by_role{};
   std::array<std::uint64_t, 4> rank0_failures_by_role{};
+  // A connecting search (db_rrt_c): how often the trees met within delta_disc, how many of those
+  // seams the steer closed into a valid path to the goal, and when the trees first met, which
+  // the official Db-RRT-C counts as its solution, seam and all (-1: never).
+  std::uint64_t seam_connections = 0;
+  std::uint64_t seams_closed = 0;
+  double time_to_first_connection_s = -1.0;
   PhaseTimes phases;
   std::vector<CostSample> cost_over_time;  // for planners that improve their solution
 

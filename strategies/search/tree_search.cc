@@ -31,10 +31,14 @@ PlanResult TreeSearch::solve(const PlanningProblem& problem, const Termination& 
 }
 
 void TreeSearch::finish(Run& run, const SearchTree& forward, int goal_node) const {
+  finishWith(run, forward.pathTo(goal_node, run.system.dt()), forward.node(goal_node).cost);
+}
+
+void TreeSearch::finishWith(Run& run, std::vector<Segment> segments, double cost) {
   Solution& s = run.result.solution;
   s.solved = true;
-  s.segments = forward.pathTo(goal_node, run.system.dt());
-  s.cost = forward.node(goal_node).cost;
+  s.segments = std::move(segments);
+  s.cost = cost;
   run.stats.time_to_first_solution_s = run.termination.elapsedSeconds();
   run.stats.first_solution_cost = s.cost;
 }
@@ -44,6 +48,7 @@ NamedRegistry<DirectionalityEntry>& directionalityRegistry() {
     NamedRegistry<DirectionalityEntry> r("tree directionality");
     r.add(unidirectionalEntry());
     r.add(bidirectionalEntry());
+    r.add(connectEntry());
     return r;
   }();
   return registry;

@@ -39,6 +39,8 @@ class TreeSearch : public Planner {
   virtual void search(Run& run) = 0;
   // Fills the result's solution from the forward tree's node `goal_node`.
   void finish(Run& run, const SearchTree& forward, int goal_node) const;
+  // Fills the result's solution with a path assembled otherwise (the connecting search's).
+  static void finishWith(Run& run, std::vector<Segment> segments, double cost);
   // Records the planning time (solution.time_s): every search calls it once its loop ends,
   // before it draws its trees, which can take milliseconds for BoE's.
   static void stopClock(Run& run) { run.result.solution.time_s = run.termination.elapsedSeconds(); }
@@ -56,6 +58,7 @@ struct DirectionalityEntry {
 
 DirectionalityEntry unidirectionalEntry();
 DirectionalityEntry bidirectionalEntry();
+DirectionalityEntry connectEntry();
 // The process's directionalities: the built-ins, then any registered since.
 NamedRegistry<DirectionalityEntry>& directionalityRegistry();
 // Throws InputError("directionality", name, ...) when unknown.

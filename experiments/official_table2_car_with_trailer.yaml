@@ -9,8 +9,7 @@
 # durations per expansion (N_B); RRT goal bias 0.05; BoE goal bias 0.05. Every bundle planner
 # uses the model's default bundle, 50 000 random edges (the official fixed half of 100 000).
 # Not reproduced: the official delta_reach (treaded: 1.0), which leaves reverse nodes already
-# reached by the forward tree out of exploitation; Db-RRT-C (its trees connect with an unrepaired
-# seam, which no validated path can have).
+# reached by the forward tree out of exploitation.
 # The official code's own choices, as its classes make them (issue 26): every sampling planner
 # draws free positions at rest (sampling: free_at_rest, get_random_point) and tests the goal
 # along a motion that ends within 3.0 of it (goal_steps_within: 3, self.threshold); GBRRT's
@@ -32,6 +31,8 @@ planners:
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1, sampling: free_at_rest, goal_steps_within: 3}}
   - {name: boe_official, params: {goal_select: 0.05, witness_radius: 1.0, theta: 0.1}}
   - {name: db_rrt, params: {goal_bias: 0.05, theta: 0.1, min_spacing: 0.4, sampling: free_at_rest, goal_steps_within: 3}}
+  # Db-RRT-C: delta_disc 0.5 (the script's); the seam closed by db_rrt_c's steer and re-checked.
+  - {name: db_rrt_c, params: {goal_bias: 0.05, theta: 0.1, delta_disc: 0.5, sampling: free_at_rest}}
   - {name: ompl.rrt}
 trials: 50
 time_limit_s: 5

@@ -46,10 +46,9 @@ ROWS = [
     ((None, None), "boe", {}),
     (("BoE", "BoE"), "boe_official", {"witness_radius": "W"}),
     (("Db-RRT-F", "Db-RRT-F"), "db_rrt", {}),
+    (("Db-RRT-C", "Db-RRT-C"), "db_rrt_c", {}),
     ((None, None), "ompl.rrt", {}),
 ]
-# Official rows with no counterpart here yet, listed so that the gaps show.
-UNMATCHED_OFFICIAL = ["Db-RRT-C"]
 
 
 def extension_trials(column):
@@ -151,19 +150,19 @@ def build(runs, published, same_machine=None):
         logged = published["from_logs"].get(column, {})
         for names, planner, params in ROWS:
             mine = summary([r for r in by_column[column] if matches(r, planner, row_params(params, column))])
-            if not mine["trials"]:
-                continue
             official = official_row(names, column)
+            if not mine["trials"]:
+                # An official row we did not run shows, so that the gap does.
+                if official and official in logged:
+                    rate, time, cost = cell(logged[official])
+                    out.append(f"| {COLUMN_TITLES[column]} | {official} | {planner} not run here | - | - | - | {rate} | {time} | {cost} | - | - |")
+                continue
             rate, time, cost = cell(logged.get(official) if official else None)
             here_rate, here_time, _ = cell(rerun.get(column, {}).get(official) if official else None)
             cost_here = our_cost(mine, column)
             out.append(f"| {COLUMN_TITLES[column]} | {official or '(ours only)'} | {config_label(planner, row_params(params, column))} | "
                        f"{fmt_rate(mine)} | {fmt_time(mine['mean'])} / {fmt_time(mine['median'])} | {cost_here} | "
                        f"{rate} | {time} | {cost} | {here_rate} | {here_time} |")
-        for official in UNMATCHED_OFFICIAL:
-            if official in logged:
-                rate, time, cost = cell(logged[official])
-                out.append(f"| {COLUMN_TITLES[column]} | {official} | not built here | - | - | - | {rate} | {time} | {cost} | - | - |")
 
     out.append("")
     out.append("BBoE against GBRRT within each implementation (mean time of the first solution, successful "

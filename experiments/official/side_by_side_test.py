@@ -73,6 +73,10 @@ class SideBySideTest(unittest.TestCase):
         self.assertIn("| 0.50 | - | no | - |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
 
 
+    def test_an_official_row_we_did_not_run_still_shows(self):
+        text = side_by_side.build([run("hard_1", "gbrrt", GBRRT40, True, 0.8)], PUBLISHED)
+        self.assertIn("| Hard tier | BBoE | bboe not run here | - | - | - | 100 % (50/50) |", text)
+
     def test_agreement_needs_the_same_side_of_one_and_ratios_within_the_tolerance(self):
         self.assertEqual(side_by_side.agrees(0.60, 0.50), "yes")
         self.assertEqual(side_by_side.agrees(0.70, 0.50), "no")    # 0.20 apart

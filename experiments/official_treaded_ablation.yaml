@@ -5,7 +5,8 @@
 #   C sampling: free_at_rest  targets are free positions at rest (get_random_point)
 #   D goal_steps_within: 3    motions ending within 3.0 of the goal are tested step by step
 #   E reverse_propagation: integrated  reverse edges integrated backward from the node (BBoE)
-# (A, the authors' queue, is the default since issue 25.) The ratios come from
+# (A, the authors' queue, is the default since issue 25; G, the bundle's starts at the speed
+# bounds, is the model's: on in every arm since it landed.) The ratios come from
 # experiments/official/treaded_ablation.py; paper/official_benchmark/README.md has the table.
 name: official_treaded_ablation
 scenarios:

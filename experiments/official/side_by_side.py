@@ -20,6 +20,7 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "report"))
+from atomic_write import write_or_print  # noqa: E402
 from results_data import load_runs, mean, median  # noqa: E402
 
 COLUMNS = ["unicycle", "easy", "medium", "hard", "very_hard", "car_with_trailer", "treaded"]
@@ -214,13 +215,7 @@ def main():
         with open(args.same_machine) as f:
             same_machine = yaml.safe_load(f)
     text = build(runs, published, same_machine)
-    if args.out:
-        tmp = args.out + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, args.out)
-    else:
-        sys.stdout.write(text)
+    write_or_print(args.out, text)
     return 0
 
 

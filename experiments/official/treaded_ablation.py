@@ -17,6 +17,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "report"))
+from atomic_write import write_or_print  # noqa: E402
 from results_data import load_runs, mean  # noqa: E402
 
 SHARED = [("uniform", 0.0), ("free_at_rest", 0.0), ("uniform", 3.0), ("free_at_rest", 3.0)]
@@ -67,14 +68,7 @@ def main():
     parser.add_argument("db")
     parser.add_argument("--out")
     args = parser.parse_args()
-    text = table(args.db)
-    if args.out:
-        tmp = args.out + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, args.out)
-    else:
-        sys.stdout.write(text)
+    write_or_print(args.out, table(args.db))
 
 
 if __name__ == "__main__":

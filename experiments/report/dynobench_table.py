@@ -18,6 +18,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+from atomic_write import write  # noqa: E402
 from results_data import load_runs, median  # noqa: E402
 
 DATA = os.path.join(HERE, "..", "..", "tests", "data", "dynobench")
@@ -95,10 +96,7 @@ def main():
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     text = build(load(args.strict_dir), load(args.relaxed_dir))
-    tmp = f"{args.out}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, args.out)
+    write(args.out, text)
     print(args.out)
     return 0
 

@@ -30,14 +30,7 @@ from verdicts import arms_of, judge, markdown  # noqa: E402
 from results_data import ABLATION_PLANNERS, DIFFICULTIES, VEHICLES, group_of, load_runs, summarise  # noqa: E402
 from tables import anytime_table, grid_table, row_table  # noqa: E402
 from official_claims import official_claims  # noqa: E402
-
-
-def write(path, text):
-    """Atomically: a reader never sees half a file, and a killed report leaves the old one."""
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+from atomic_write import write  # noqa: E402
 
 
 def main():

@@ -124,9 +124,7 @@ class BestFirstSearch final : public TreeSearch {
       if (solved) break;
       if (greedy >= 0 && h(tree.node(greedy).state) < h(tree.node(v).state)) head = greedy;
     }
-    run.stats.forward_tree_size = tree.size();
-    stopClock(run);  // the pictures are output, not planning
-    if (run.sketch_trees) run.result.forward_tree = tree.sketch();
+    endSearch(run, tree);
   }
 
   template <typename Usable, typename H>

@@ -209,13 +209,7 @@ class BidirectionalSearch final : public TreeSearch {
         enqueue(x_for, r_k);
       }
     }
-    run.stats.forward_tree_size = forward.size();
-    run.stats.reverse_tree_size = reverse.size();
-    stopClock(run);  // the pictures are output, not planning
-    if (run.sketch_trees) {
-      run.result.forward_tree = forward.sketch();
-      run.result.reverse_tree = reverse.sketch();
-    }
+    endSearch(run, forward, &reverse);
   }
 
   BidirectionalOptions o_;

@@ -85,13 +85,7 @@ class ConnectSearch final : public TreeSearch {
         break;
       }
     }
-    run.stats.forward_tree_size = forward.size();
-    run.stats.reverse_tree_size = reverse.size();
-    stopClock(run);  // the pictures are output, not planning
-    if (run.sketch_trees) {
-      run.result.forward_tree = forward.sketch();
-      run.result.reverse_tree = reverse.sketch();
-    }
+    endSearch(run, forward, &reverse);
   }
 
   // Start -> forward node f, the steer toward reverse node r, then r's motions to the goal

@@ -281,9 +281,7 @@ void RrtStarSearch::search(Run& run) {
     run.stats.time_to_first_solution_s = growth.firstSolutionTime();
     run.stats.first_solution_cost = growth.firstSolutionCost();
   }
-  run.stats.forward_tree_size = growth.tree().size();
-  stopClock(run);  // the pictures are output, not planning
-  if (run.sketch_trees) run.result.forward_tree = growth.tree().tree().sketch();
+  endSearch(run, growth.tree().tree());
 }
 
 }  // namespace

@@ -78,9 +78,7 @@ class SstSearch final : public TreeSearch {
         active[static_cast<std::size_t>(replaced)] = 0;
       }
     }
-    run.stats.forward_tree_size = tree.size();
-    stopClock(run);  // the pictures are output, not planning
-    if (run.sketch_trees) run.result.forward_tree = tree.sketch();
+    endSearch(run, tree);
   }
 
   int bestNear(const System& system, const SearchTree& tree, const std::vector<char>& active, const State& target,

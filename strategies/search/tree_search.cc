@@ -25,13 +25,22 @@ PlanResult TreeSearch::solve(const PlanningProblem& problem, const Termination& 
   std::unique_ptr<Extender> extender = extender_->make(problem);
   extender->setDeadline(termination.deadline());
   Run run{scenario, *scenario.system, *extender, Rng(problem.seed), termination, result.statistics, result, problem.sketch_trees};
-  search(run);  // it stops the clock (stopClock)
+  search(run);  // it stops the clock (endSearch)
   s.statistics = result.statistics.toJson();
   return result;
 }
 
 void TreeSearch::finish(Run& run, const SearchTree& forward, int goal_node) const {
   finishWith(run, forward.pathTo(goal_node, run.system.dt()), forward.node(goal_node).cost);
+}
+
+void TreeSearch::endSearch(Run& run, const SearchTree& forward, const SearchTree* reverse) {
+  run.stats.forward_tree_size = forward.size();
+  if (reverse) run.stats.reverse_tree_size = reverse->size();
+  run.result.solution.time_s = run.termination.elapsedSeconds();
+  if (!run.sketch_trees) return;
+  run.result.forward_tree = forward.sketch();
+  if (reverse) run.result.reverse_tree = reverse->sketch();
 }
 
 void TreeSearch::finishWith(Run& run, std::vector<Segment> segments, double cost) {

@@ -41,9 +41,10 @@ class TreeSearch : public Planner {
   void finish(Run& run, const SearchTree& forward, int goal_node) const;
   // Fills the result's solution with a path assembled otherwise (the connecting search's).
   static void finishWith(Run& run, std::vector<Segment> segments, double cost);
-  // Records the planning time (solution.time_s): every search calls it once its loop ends,
-  // before it draws its trees, which can take milliseconds for BoE's.
-  static void stopClock(Run& run) { run.result.solution.time_s = run.termination.elapsedSeconds(); }
+  // Every search calls it once its loop ends: the trees' sizes, the planning time
+  // (solution.time_s), then the trees' sketches when asked. The time is taken before the
+  // sketches, which can take milliseconds for BoE's trees: the pictures are output, not planning.
+  static void endSearch(Run& run, const SearchTree& forward, const SearchTree* reverse = nullptr);
 
  private:
   std::string name_;

@@ -47,9 +47,7 @@ class UnidirectionalSearch final : public TreeSearch {
         break;
       }
     }
-    run.stats.forward_tree_size = forward.size();
-    stopClock(run);  // the pictures are output, not planning
-    if (run.sketch_trees) run.result.forward_tree = forward.sketch();
+    endSearch(run, forward);
   }
 
   double goal_bias_ = 0.05;

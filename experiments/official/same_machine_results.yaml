@@ -92,13 +92,14 @@
 #   car:     BBoE 50/50, mean 0.507, median 0.402, cost 41.88, trees 1100 / 510;
 #            GBRRT 50/50, mean 0.827, median 0.586, cost 50.89, trees 1233 / 582.
 #   Costs and successes agree with the published logs (treaded 29.7 and 46.6, car 41.9 and 50.9).
+#   median_forward_nodes: the median forward tree size over all 50 trials (len(tree_for.nodes)).
 from_logs:
   treaded:
-    BBoE: {trials: 50, successes: 50, mean_time_s: 1.302, median_time_s: 0.937, mean_cost: 30.060}
-    GBRRT: {trials: 50, successes: 47, mean_time_s: 1.505, median_time_s: 1.241, mean_cost: 46.153}
+    BBoE: {trials: 50, successes: 50, mean_time_s: 1.302, median_time_s: 0.937, mean_cost: 30.060, median_forward_nodes: 973}
+    GBRRT: {trials: 50, successes: 47, mean_time_s: 1.505, median_time_s: 1.241, mean_cost: 46.153, median_forward_nodes: 2252}
   car_with_trailer:
-    BBoE: {trials: 50, successes: 50, mean_time_s: 0.507, median_time_s: 0.402, mean_cost: 41.878}
-    GBRRT: {trials: 50, successes: 50, mean_time_s: 0.827, median_time_s: 0.586, mean_cost: 50.886}
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.507, median_time_s: 0.402, mean_cost: 41.878, median_forward_nodes: 1100}
+    GBRRT: {trials: 50, successes: 50, mean_time_s: 0.827, median_time_s: 0.586, mean_cost: 50.886, median_forward_nodes: 1233}
   unicycle:
     BBoE: {trials: 50, successes: 50, mean_time_s: 0.169, median_time_s: 0.150, mean_cost: 199.960}
     GBRRT-MC: {trials: 50, successes: 50, mean_time_s: 0.417, median_time_s: 0.365, mean_cost: 192.780}

@@ -88,8 +88,9 @@ def summary(runs):
     times = [r.time for r in runs if r.solved]
     costs = [r.cost for r in runs if r.solved]
     durations = [r.travel_time for r in runs if r.solved and r.travel_time is not None]
+    nodes = [r.forward_tree_size for r in runs if r.forward_tree_size is not None]
     return {"trials": len(runs), "successes": len(times), "mean": mean(times), "median": median(times),
-            "cost": mean(costs), "duration": mean(durations)}
+            "cost": mean(costs), "duration": mean(durations), "forward_nodes": median(nodes) if nodes else float("nan")}
 
 
 def our_cost(mine, column):
@@ -172,8 +173,8 @@ def build(runs, published, same_machine=None):
                f"{AGREEMENT_TOLERANCE} of it (the official code run here where it was, else the published one):")
     out.append("")
     out.append("| column | ours: bboe / gbrrt | ours: bboe_official / gbrrt | official: BBoE / GBRRT | official here: BBoE / GBRRT | "
-               "bboe agrees? | bboe_official agrees? |")
-    out.append("|---|---|---|---|---|---|---|")
+               "bboe agrees? | bboe_official agrees? | search effort, forward nodes (medians): ours bboe_official / gbrrt; official here |")
+    out.append("|---|---|---|---|---|---|---|---|")
     for column in COLUMNS:
         if not by_column[column]:
             continue
@@ -189,9 +190,12 @@ def build(runs, published, same_machine=None):
         here = rerun.get(column, {})
         theirs_here = (here["BBoE"]["mean_time_s"] / here[gbrrt_row]["mean_time_s"]) if "BBoE" in here and gbrrt_row in here else float("nan")
         reference = theirs_here if theirs_here == theirs_here else theirs
+        effort_here = (here["BBoE"]["median_forward_nodes"] / here[gbrrt_row]["median_forward_nodes"]
+                       if "median_forward_nodes" in here.get("BBoE", {}) and "median_forward_nodes" in here.get(gbrrt_row, {}) else float("nan"))
         out.append(f"| {COLUMN_TITLES[column]} | {ratio(bboe['mean'], gbrrt['mean'])} | {ratio(tried['mean'], gbrrt['mean'])} | "
                    f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {'-' if theirs_here != theirs_here else f'{theirs_here:.2f}'} | "
-                   f"{agrees(ours, reference)} | {agrees(ours_official, reference)} |")
+                   f"{agrees(ours, reference)} | {agrees(ours_official, reference)} | "
+                   f"{ratio(tried['forward_nodes'], gbrrt['forward_nodes'])}; {'-' if effort_here != effort_here else f'{effort_here:.2f}'} |")
     return "\n".join(out) + "\n"
 
 

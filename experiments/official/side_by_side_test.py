@@ -51,7 +51,7 @@ class SideBySideTest(unittest.TestCase):
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Hard tier | 0."))
         self.assertIn("| 0.25 |", ratio_row)   # ours: 0.2 / 0.8
         self.assertIn("| 0.50 |", ratio_row)   # theirs: 0.2 / 0.4
-        self.assertTrue(ratio_row.rstrip().endswith("| no | - |"))  # 0.25 against 0.50: same side, 0.25 apart
+        self.assertIn("| no | - |", ratio_row)  # 0.25 against 0.50: same side, 0.25 apart
         # The official code rerun here, where given, decides the verdict.
         rerun = {"from_logs": {"hard": {
             "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.5, "median_time_s": 0.4, "mean_cost": 1.0},
@@ -72,6 +72,15 @@ class SideBySideTest(unittest.TestCase):
         ratio_row = next(line for line in text.splitlines() if line.startswith("| Car with trailer | 3."))
         self.assertIn("| 0.50 | - | no | - |", ratio_row)  # ours 0.3 / 0.1 = 3.00, theirs 0.5
 
+
+    def test_search_effort_compares_forward_tree_sizes_within_each_implementation(self):
+        runs = [Run("treaded", "bboe_official", "bboe_official", BBOE, True, 0.2, 50.0, forward_tree_size=n) for n in (400, 500, 900)]
+        runs += [Run("treaded", "gbrrt", "gbrrt", {"propagations": 7}, True, 0.1, 60.0, forward_tree_size=n) for n in (1000, 1200)]
+        rerun = {"from_logs": {"treaded": {
+            "BBoE": {"trials": 50, "successes": 50, "mean_time_s": 0.3, "median_time_s": 0.3, "mean_cost": 1.0, "median_forward_nodes": 450},
+            "GBRRT": {"trials": 50, "successes": 50, "mean_time_s": 0.2, "median_time_s": 0.2, "mean_cost": 1.0, "median_forward_nodes": 900}}}}
+        ratio_row = next(l for l in side_by_side.build(runs, {"from_logs": {}}, rerun).splitlines() if l.startswith("| Treaded vehicle | -"))
+        self.assertTrue(ratio_row.rstrip().endswith("| 0.45; 0.50 |"), ratio_row)  # 500 / 1100, 450 / 900
 
     def test_an_official_row_we_did_not_run_still_shows(self):
         text = side_by_side.build([run("hard_1", "gbrrt", GBRRT40, True, 0.8)], PUBLISHED)

@@ -31,8 +31,8 @@ planners:
   - {name: boe, params: {goal_bias: 0.05, theta: 0.1, sampling: free_at_rest, goal_steps_within: 3}}
   - {name: boe_official, params: {goal_select: 0.05, witness_radius: 1.0, theta: 0.1}}
   - {name: db_rrt, params: {goal_bias: 0.05, theta: 0.1, min_spacing: 0.4, sampling: free_at_rest, goal_steps_within: 3}}
-  # Db-RRT-C: delta_disc 0.5 (the script's); the seam closed by db_rrt_c's steer and re-checked.
-  - {name: db_rrt_c, params: {goal_bias: 0.05, theta: 0.1, delta_disc: 0.5, sampling: free_at_rest}}
+  # Db-RRT-C: delta_disc 0.4 (the script's); the seam closed by db_rrt_c's steer and re-checked.
+  - {name: db_rrt_c, params: {goal_bias: 0.05, theta: 0.1, delta_disc: 0.4, sampling: free_at_rest}}
   - {name: ompl.rrt}
 trials: 50
 time_limit_s: 5

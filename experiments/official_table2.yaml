@@ -16,8 +16,8 @@
 # its effect) with the same delta_hr, gamma and k_exploit; RRT-MC 40 trials, goal bias 0.05;
 # BoE goal bias 0.05. The -EB variants take (control, duration) from random bundle edges. The
 # official iteration caps (10 000 per tier trial, 100 000 for BoE and on the fixed world) bind
-# only for its Db-RRT planners; db_rrt runs under the 5 s budget alone (Db-RRT-C is not built:
-# its trees connect with an unrepaired seam, which no validated path can have).
+# only for its Db-RRT planners; db_rrt and db_rrt_c run under the 5 s budget alone (db_rrt_c
+# closes Db-RRT-C's seam, so its success counts only paths that validate).
 #
 # The official code's own choices (issue 26; paper/official_benchmark/README.md): every sampling
 # planner draws free positions (sampling: free_at_rest; the yaw it sets to 0 weighs nothing in
@@ -85,6 +85,8 @@ planners:
   - {name: boe_official, params: {goal_select: 0.05, witness_radius: [0.5, 2.0]}}
   # Db-RRT-F: delta_disc 1.0 m, the minimum spacing between nodes.
   - {name: db_rrt, params: {goal_bias: 0.05, min_spacing: 1.0, sampling: free_at_rest, goal_steps_within: 3}}
+  # Db-RRT-C: delta_disc 1.0 (compare_difficulty_curated.py); the seam closed by db_rrt_c's steer and re-checked.
+  - {name: db_rrt_c, params: {goal_bias: 0.05, delta_disc: 1.0, sampling: free_at_rest}}
   # Outside peer, not in the official table: OMPL samples continuous controls, not the action set.
   - {name: ompl.rrt}
 trials: 5

@@ -13,6 +13,7 @@
 
 #include "framework/steering/optimized_steer.h"
 #include "framework/world/state_validity_checker.h"
+#include "strategies/checked_motion.h"
 #include "strategies/search/state_sampler.h"
 #include "strategies/search/tree_search.h"
 
@@ -97,23 +98,22 @@ class ConnectSearch final : public TreeSearch {
     ClosedPath path{forward.pathTo(f, system.dt()), forward.node(f).cost};
     State x = forward.node(f).state;
     const auto apply = [&](const Control& u, int steps) {
-      for (int s = 0; s < steps; ++s) {
-        const State next = system.step(x, u);
-        path.cost += System::positionDistance(x, next);
-        x = next;
-        if (!checker.isValid(x, ws)) return false;
-      }
+      const std::optional<Expansion> motion = integrateChecked(checker, ws, x, u, steps, system.dt(), run.stats);
+      if (!motion) return false;
+      x = motion->new_state;
+      path.cost += motion->length;
       path.segments.push_back({u, steps * system.dt(), x});
       return true;
     };
     OptimizedSteerOptions steer_options;
     steer_options.steps = o_.seam_steps;
+    OptimizedSteer steer;
     {
       PhaseTimer t(run.stats.phases.propagation_s);
-      const OptimizedSteer steer = optimizeSteer(system, x, reverse.node(r).state, steer_options);
-      for (const Control& u : steer.controls) {
-        if (!apply(u, 1)) return std::nullopt;
-      }
+      steer = optimizeSteer(system, x, reverse.node(r).state, steer_options);
+    }
+    for (const Control& u : steer.controls) {
+      if (!apply(u, 1)) return std::nullopt;
     }
     // A reverse node's motion runs forward in time from it to its parent.
     for (int n = r; reverse.node(n).parent >= 0; n = reverse.node(n).parent) {

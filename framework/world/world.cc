@@ -31,11 +31,13 @@ bool contains(const Aabb& outer, const Aabb& inner) {
          inner.max_y <= outer.max_y;
 }
 
-// Closed containment; the negated comparisons also reject NaN coordinates.
+// Closed containment; the comparisons are false for NaN coordinates, so those are outside.
+bool insideBounds(const Point2& p, const Aabb& bounds) {
+  return p.x >= bounds.min_x && p.x <= bounds.max_x && p.y >= bounds.min_y && p.y <= bounds.max_y;
+}
+
 bool insideBounds(const Polygon& body, const Aabb& bounds) {
-  return std::all_of(body.vertices.begin(), body.vertices.end(), [&](const Point2& p) {
-    return p.x >= bounds.min_x && p.x <= bounds.max_x && p.y >= bounds.min_y && p.y <= bounds.max_y;
-  });
+  return std::all_of(body.vertices.begin(), body.vertices.end(), [&](const Point2& p) { return insideBounds(p, bounds); });
 }
 
 // Closed containment in a convex polygon of either orientation: p is outside exactly when it is
@@ -150,7 +152,7 @@ bool World::isValid(const Polygon& body) const {
 }
 
 bool World::isFreePoint(const Point2& p) const {
-  if (!(p.x >= bounds_.min_x && p.x <= bounds_.max_x && p.y >= bounds_.min_y && p.y <= bounds_.max_y)) return false;
+  if (!insideBounds(p, bounds_)) return false;
   const Aabb point_box{p.x, p.y, p.x, p.y};
   return !impl_->grid.anyOf(point_box, [&](int i) {
     const ObstacleShape& shape = impl_->shapes[static_cast<std::size_t>(i)];

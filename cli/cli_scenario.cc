@@ -28,7 +28,7 @@ void printSummary(const Scenario& s) {
   fmt::print("coverage:  {:.1f} %\n", 100.0 * s.world.obstacleArea() / world_area);
   fmt::print("start:     {}\n", stateText(s.start));
   fmt::print("goal:      {} ({})\n", stateText(s.goal.goal), s.goal.describe());
-  fmt::print("distance:  {:.2f} m (start to goal, straight line)\n", System::positionDistance(s.start, s.goal.goal));
+  fmt::print("distance:  {:.2f} m (start to goal, straight line)\n", s.system->positionDistance(s.start, s.goal.goal));
 }
 
 void addShowCommand(CLI::App& scenario, CliContext& ctx) {

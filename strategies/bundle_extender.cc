@@ -174,7 +174,7 @@ class BundleExtender final : public Extender {
     double length = 0.0;
     for (int s = 0; s < motion.steps; ++s) {
       const State next = system_.step(x, u);
-      length += System::positionDistance(x, next);
+      length += system_.positionDistance(x, next);
       x = next;
     }
     return Expansion{motion.state, u, motion.steps, length};

@@ -20,7 +20,7 @@ std::optional<Expansion> integrate(const StateValidityChecker& checker, Validity
       std::optional<PhaseTimer> t;
       if (timed) t.emplace(stats.phases.propagation_s);
       next = checker.system().stepBy(motion.new_state, u, h);
-      motion.length += System::positionDistance(motion.new_state, next);
+      motion.length += checker.system().positionDistance(motion.new_state, next);
     }
     std::optional<PhaseTimer> t;
     if (timed) t.emplace(stats.phases.collision_s);

@@ -6,11 +6,13 @@ set(BBOE_SYSTEM_MODELS
   ${CMAKE_CURRENT_SOURCE_DIR}/models/car_with_trailer.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/models/official_unicycle.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/models/official_car_with_trailer.yaml
-  ${CMAKE_CURRENT_SOURCE_DIR}/models/treaded_vehicle.yaml)
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/treaded_vehicle.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/quadrotor_6d.yaml)
 bboe_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc
   FILES ${BBOE_SYSTEM_MODELS}
   SYMBOLS kDiffDriveModelYaml kUnicycleModelYaml kCarWithTrailerModelYaml kOfficialUnicycleModelYaml
-          kOfficialCarWithTrailerModelYaml kTreadedVehicleModelYaml)
+          kOfficialCarWithTrailerModelYaml kTreadedVehicleModelYaml
+          kQuadrotor6dModelYaml)
 
 add_library(bboe_systems STATIC
   system.cc
@@ -21,6 +23,7 @@ add_library(bboe_systems STATIC
   car_with_trailer.cc
   official_car_with_trailer.cc
   treaded_vehicle.cc
+  quadrotor_6d.cc
   system_registry.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc)
 target_link_libraries(bboe_systems PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt)
@@ -33,6 +36,7 @@ bboe_add_gtest(bboe_systems_test
     car_with_trailer_test.cc
     official_car_with_trailer_test.cc
     treaded_vehicle_test.cc
+    quadrotor_6d_test.cc
     pose_transform_test.cc
     system_registry_test.cc
     model_reader_test.cc

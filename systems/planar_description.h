@@ -1,5 +1,5 @@
 #pragma once
-// The description skeleton every planar system starts from.
+// The description skeleton every system starts from (a spatial one then sets its placement).
 
 #include <string>
 #include <vector>

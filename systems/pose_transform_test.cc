@@ -40,7 +40,8 @@ Sample randomSample(const System& system, std::mt19937& rng) {
   return s;
 }
 
-constexpr Pose2 kPoses[4] = {{0.0, 0.0, 0.0}, {3.0, -1.5, 0.9}, {-7.25, 2.0, -2.8}, {0.5, 12.0, 3.1}};
+// z moves spatial systems, yaw planar ones; each ignores the other.
+constexpr Pose kPoses[4] = {{0.0, 0.0, 0.0, 0.0}, {3.0, -1.5, 0.9, 2.5}, {-7.25, 2.0, -2.8, -4.0}, {0.5, 12.0, 3.1, 0.75}};
 
 // The contract (systems/system.h): the largest component-wise gap, over random starts and
 // controls, poses and every step of a longest edge, between integrating then transforming and
@@ -50,7 +51,7 @@ double equivarianceError(const System& system) {
   double worst = 0.0;
   for (int trial = 0; trial < 5; ++trial) {
     const Sample sample = randomSample(system, rng);
-    for (const Pose2& pose : kPoses) {
+    for (const Pose& pose : kPoses) {
       State local = sample.start;
       State world = system.transform(sample.start, pose);
       for (int step = 0; step < system.maxEdgeSteps(); ++step) {
@@ -77,7 +78,7 @@ TEST_P(PoseTransformTest, InverseTransformUndoesTransform) {
     local[0] = 4.0 * trial - 3.0;
     local[1] = 1.5 - trial;
     local[2] = -3.0 + 1.4 * trial;
-    for (const Pose2& pose : kPoses) {
+    for (const Pose& pose : kPoses) {
       expectStatesNear(*system_, system_->inverseTransform(system_->transform(local, pose), pose), local, 1e-12);
     }
   }
@@ -89,7 +90,7 @@ TEST_P(PoseTransformTest, NonPoseCoordinatesAreInvariant) {
   double local[kMaxStateDim];
   double world[kMaxStateDim];
   system_->nonPoseCoordinates(sample.start, local);
-  for (const Pose2& pose : kPoses) {
+  for (const Pose& pose : kPoses) {
     system_->nonPoseCoordinates(system_->transform(sample.start, pose), world);
     for (int i = 0; i < system_->nonPoseDim(); ++i) EXPECT_NEAR(world[i], local[i], 1e-12);
   }
@@ -147,7 +148,7 @@ TEST(PoseEquivariance, AWorldFrameVelocityModelFailsTheCheckUnlessItRotatesItsVe
   EXPECT_LT(equivarianceError(WorldFrameVelocity(true)), 1e-9);
   const WorldFrameVelocity rotating(true);
   const State local = testing::makeState({0.3, -0.2, 0.4, 1.0, -0.5});
-  for (const Pose2& pose : kPoses)
+  for (const Pose& pose : kPoses)
     testing::expectStatesNear(rotating, rotating.inverseTransform(rotating.transform(local, pose), pose), local, 1e-12);
 }
 

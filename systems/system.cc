@@ -63,7 +63,12 @@ double System::distance(const State& a, const State& b) const {
   return difference(a, b).cwiseProduct(d_.distance_weights).norm();
 }
 
-double System::positionDistance(const State& a, const State& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+double positionDistance(const State& a, const State& b, Placement placement) {
+  if (placement == Placement::kSpatial) return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  return std::hypot(a[0] - b[0], a[1] - b[1]);
+}
+
+double System::positionDistance(const State& a, const State& b) const { return bboe::positionDistance(a, b, d_.placement); }
 
 bool System::stateInBounds(const State& x) const {
   return x.size() == d_.state_dim && x.allFinite() && d_.state_bounds.contains(x) && satisfiesStateConstraints(x);
@@ -73,7 +78,14 @@ bool System::controlInBounds(const Control& u) const {
   return u.size() == d_.control_dim && u.allFinite() && d_.control_bounds.contains(u);
 }
 
-State System::transform(const State& local, const Pose2& pose) const {
+State System::transform(const State& local, const Pose& pose) const {
+  if (spatial()) {
+    State world = local;
+    world[0] += pose.x;
+    world[1] += pose.y;
+    world[2] += pose.z;
+    return world;
+  }
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);
   State world = local;
@@ -84,7 +96,14 @@ State System::transform(const State& local, const Pose2& pose) const {
   return world;
 }
 
-State System::inverseTransform(const State& world, const Pose2& pose) const {
+State System::inverseTransform(const State& world, const Pose& pose) const {
+  if (spatial()) {
+    State local = world;
+    local[0] -= pose.x;
+    local[1] -= pose.y;
+    local[2] -= pose.z;
+    return local;
+  }
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);
   const double dx = world[0] - pose.x;
@@ -116,6 +135,8 @@ std::uint64_t System::parameterHash() const {
   for (int i = 0; i < d_.state_dim; ++i) hashDouble(hash, d_.distance_weights[i]);
   for (int i : d_.saturated_indices) hashBytes(hash, &i, sizeof i);
   hashBytes(hash, &d_.integrator, sizeof d_.integrator);
+  // Only when spatial, so that the planar models keep their hash and their cached bundles.
+  if (spatial()) hashBytes(hash, &d_.placement, sizeof d_.placement);
   hashBytes(hash, &d_.bundle_edges, sizeof d_.bundle_edges);
   // Only when set, so that the models without it keep their hash and their cached bundles.
   for (const double f : d_.bundle_extreme_fractions) hashDouble(hash, f);

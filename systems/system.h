@@ -20,6 +20,10 @@ inline constexpr std::size_t kDefaultBundleEdges = 10000;
 // The model's numbers, as parsed from its YAML file. Derived systems fill the fields they use.
 // How step() integrates: classic RK4, or explicit Euler as dynobench's models do.
 enum class Integrator { kRk4, kEuler };
+// What the first three state components are and how a bundle edge is placed at a state:
+// planar (x, y, yaw), placed by a rotation and a translation in the plane; spatial (x, y, z),
+// placed by a translation only (the official quadrotor's edges) in a world of cuboids.
+enum class Placement { kPlanar, kSpatial };
 
 struct SystemDescription {
   std::string name;                 // registry name, e.g. "diff_drive"
@@ -55,7 +59,11 @@ struct SystemDescription {
   ActionGrid action_grid;
   // Model key `integrator: rk4 | euler`; dynobench's robot types integrate with Euler.
   Integrator integrator = Integrator::kRk4;
+  Placement placement = Placement::kPlanar;
 };
+
+// Distance between the positions of a and b: (x, y), or (x, y, z) when spatial.
+double positionDistance(const State& a, const State& b, Placement placement);
 
 class System {
  public:
@@ -76,6 +84,7 @@ class System {
   const State& distanceWeights() const { return d_.distance_weights; }
   const SystemDescription& description() const { return d_; }
   const ActionGrid& actionGrid() const { return d_.action_grid; }
+  bool spatial() const { return d_.placement == Placement::kSpatial; }
 
   // The state's time derivative under a constant control.
   virtual void derivative(const State& x, const Control& u, State& x_dot) const = 0;
@@ -93,8 +102,9 @@ class System {
   State wrapped(State x) const;
   // Weighted Euclidean distance with angle wrap-around: |w .* difference(a, b)|.
   double distance(const State& a, const State& b) const;
-  // Distance between the (x, y) positions only.
-  static double positionDistance(const State& a, const State& b);
+  // Distance between the positions only: (x, y), or (x, y, z) for a spatial system. Path
+  // lengths are sums of it.
+  double positionDistance(const State& a, const State& b) const;
 
   // Per-step controls that drive `from` to `to` exactly (up to float rounding), obstacles
   // ignored: a shortest motion where the system has a closed-form steer (turn-drive-turn for
@@ -120,18 +130,22 @@ class System {
   bool controlInBounds(const Control& u) const;
 
   // Express a state given relative to pose 0 at `pose`: rotate and translate (x, y), add the
-  // pose's yaw to every angle component, and rotateNonPose the rest. inverseTransform undoes it.
+  // pose's yaw to every angle component, and rotateNonPose the rest; a spatial system
+  // translates (x, y, z) and nothing else. inverseTransform undoes it.
   //
   // The pose-equivariance contract, which every system must keep: the state starts with
-  // (x, y, yaw), and integrating from the zero pose and then transforming equals integrating
+  // (x, y, yaw), or (x, y, z) when spatial, and integrating from the zero pose and then transforming equals integrating
   // from the transformed start. A bundle's edges are generated at the zero pose and reused at
   // every pose through this transform, so a system that breaks it builds wrong bundles whose
   // plans still validate. Body-frame components (speeds, steering, hitch angles) keep it as
   // they are; world-frame ones (a velocity (vx, vy)) keep it only by overriding rotateNonPose.
   // systems/pose_transform_test.cc checks it for every registered system.
-  State transform(const State& local, const Pose2& pose) const;
-  State inverseTransform(const State& world, const Pose2& pose) const;
-  static Pose2 poseOf(const State& x) { return {x[0], x[1], x[2]}; }
+  State transform(const State& local, const Pose& pose) const;
+  State inverseTransform(const State& world, const Pose& pose) const;
+  Pose poseOf(const State& x) const {
+    if (spatial()) return {.x = x[0], .y = x[1], .yaw = 0.0, .z = x[2]};
+    return {x[0], x[1], x[2]};
+  }
 
   // A hash of every model parameter; bundles made for other parameters are refused.
   std::uint64_t parameterHash() const;

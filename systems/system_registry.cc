@@ -12,6 +12,7 @@
 #include "systems/car_with_trailer.h"
 #include "systems/diff_drive.h"
 #include "systems/official_car_with_trailer.h"
+#include "systems/quadrotor_6d.h"
 #include "systems/treaded_vehicle.h"
 #include "systems/unicycle.h"
 
@@ -108,6 +109,7 @@ void registerBuiltinSystems(SystemRegistry& registry) {
   registry.add(carWithTrailerEntry());
   registry.add(officialCarWithTrailerEntry());
   registry.add(treadedVehicleEntry());
+  registry.add(quadrotor6dEntry());
 }
 
 SystemRegistry& systemRegistry() {

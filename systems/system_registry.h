@@ -70,7 +70,8 @@ class SystemRegistry {
   mutable std::map<std::string, std::shared_ptr<const System>> defaults_;
 };
 
-// Registers diff_drive, unicycle and car_with_trailer.
+// Registers every built-in system (diff_drive, the unicycles, the cars, the treaded vehicle and
+// the quadrotor).
 void registerBuiltinSystems(SystemRegistry& registry);
 
 // The process-wide registry with the built-ins registered (thread-safe initialisation).

@@ -78,7 +78,7 @@ TEST(SystemTest, DistanceGivesXAndYTheFirstWeight) {
   EXPECT_NEAR(system.distance(makeState({3.0, 4.0, 0.0}), origin), 5.0, 1e-12);
   EXPECT_NEAR(system.distance(makeState({0.0, 0.0, 1.0}), origin), 0.5, 1e-12);
   EXPECT_NEAR(system.distance(makeState({3.0, 4.0, 2.0}), origin), std::sqrt(26.0), 1e-12);
-  EXPECT_NEAR(System::positionDistance(makeState({3.0, 4.0, 2.0}), origin), 5.0, 1e-12);
+  EXPECT_NEAR(system.positionDistance(makeState({3.0, 4.0, 2.0}), origin), 5.0, 1e-12);
 }
 
 TEST(SystemTest, DistanceWrapsAroundPi) {
@@ -107,9 +107,9 @@ TEST(SystemTest, ControlInBoundsChecksEveryComponent) {
 
 TEST(SystemTest, TransformRotatesThenTranslatesAndAddsYaw) {
   const DecaySystem system;
-  const State world = system.transform(makeState({1.0, 0.0, 0.25}), Pose2{2.0, 3.0, std::numbers::pi / 2});
+  const State world = system.transform(makeState({1.0, 0.0, 0.25}), Pose{2.0, 3.0, std::numbers::pi / 2});
   testing::expectStatesNear(system, world, makeState({2.0, 4.0, std::numbers::pi / 2 + 0.25}), 1e-12);
-  const State wrapped = system.transform(makeState({0.0, 0.0, 3.0}), Pose2{0.0, 0.0, 1.0});
+  const State wrapped = system.transform(makeState({0.0, 0.0, 3.0}), Pose{0.0, 0.0, 1.0});
   EXPECT_NEAR(wrapped[2], 4.0 - 2.0 * std::numbers::pi, 1e-12);
 }
 

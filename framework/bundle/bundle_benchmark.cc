@@ -39,7 +39,7 @@ const EdgeBundle& bundleOf(const std::string& name) {
 // A tree state at a random pose with the non-pose part of a random edge's start.
 State randomState(const System& system, SplitMix64& rng) {
   const EdgeBundle& bundle = bundleOf(system.name());
-  const Pose2 pose{rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)};
+  const Pose pose{rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)};
   return system.transform(bundle.startState(rng.next() % bundle.size()), pose);
 }
 

@@ -53,7 +53,7 @@ RankedEdges& BundleQuery::rankNearEdges(const State& x, const State& target, dou
 void BundleQuery::beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
                                BundleQueryWorkspace& ws, const std::vector<std::uint32_t>* excluded) const {
   ws.direction = direction;
-  ws.local_target = system_->inverseTransform(target, System::poseOf(x));
+  ws.local_target = system_->inverseTransform(target, system_->poseOf(x));
   for (int c : system_->angleIndices()) ws.local_target[c] = wrapAngle(ws.local_target[c]);
   ws.every_edge = bundle_->nonPoseDim() == 0;
   ws.excluded = excluded && !excluded->empty() ? excluded : nullptr;

@@ -55,7 +55,7 @@ EdgeBundle::EdgeBundle(const System& system, BundleColumns columns, const std::s
   // the edge to end at g puts the start at transform(start_in_end_frame, pose of g).
   start_in_end_frame_.resize(sd * n);
   for (std::size_t i = 0; i < n; ++i) {
-    const State local = system.inverseTransform(startState(i), System::poseOf(endState(i)));
+    const State local = system.inverseTransform(startState(i), system.poseOf(endState(i)));
     for (std::size_t c = 0; c < sd; ++c) start_in_end_frame_[c * n + i] = local[static_cast<Eigen::Index>(c)];
   }
 

@@ -5,14 +5,14 @@
 namespace bboe {
 
 State placedEnd(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& x) {
-  return system.transform(bundle.endState(edge), System::poseOf(x));
+  return system.transform(bundle.endState(edge), system.poseOf(x));
 }
 
-Pose2 backwardStartPose(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g) {
+Pose backwardStartPose(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g) {
   // The origin seen from the end pose is the inverse of the end pose; placing it at g composes.
   const State origin = State::Zero(system.stateDim());
-  return System::poseOf(system.transform(system.inverseTransform(origin, System::poseOf(bundle.endState(edge))),
-                                         System::poseOf(g)));
+  return system.poseOf(system.transform(system.inverseTransform(origin, system.poseOf(bundle.endState(edge))),
+                                         system.poseOf(g)));
 }
 
 State placedStartBackward(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g) {
@@ -20,7 +20,7 @@ State placedStartBackward(const System& system, const EdgeBundle& bundle, std::s
 }
 
 State placedTrajectoryState(const System& system, const EdgeBundle& bundle, std::size_t edge, int step,
-                            const Pose2& pose) {
+                            const Pose& pose) {
   const int dim = system.stateDim();
   const float* stored = bundle.trajectory(edge).data() + static_cast<std::size_t>(step) * dim;
   State local(dim);

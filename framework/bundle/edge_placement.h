@@ -16,7 +16,7 @@ State placedEnd(const System& system, const EdgeBundle& bundle, std::size_t edge
 
 // Backward: the pose at which the edge must start so that it ends at g's pose, i.e. g's pose
 // composed with the inverse of the edge's end pose.
-Pose2 backwardStartPose(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g);
+Pose backwardStartPose(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g);
 // The edge's start state placed at backwardStartPose.
 State placedStartBackward(const System& system, const EdgeBundle& bundle, std::size_t edge, const State& g);
 
@@ -26,6 +26,6 @@ State placedStartBackward(const System& system, const EdgeBundle& bundle, std::s
 // angle of pi) outside it; the exact double motion was checked against the bounds when the
 // edge was made.
 State placedTrajectoryState(const System& system, const EdgeBundle& bundle, std::size_t edge, int step,
-                            const Pose2& pose);
+                            const Pose& pose);
 
 }  // namespace bboe

@@ -40,7 +40,7 @@ EdgeMotion EdgePropagator::propagate(std::size_t edge, const State& x, ValidityW
   return motion;
 }
 
-int EdgePropagator::checkPlaced(std::size_t edge, const Pose2& pose, ValidityWorkspace& ws) const {
+int EdgePropagator::checkPlaced(std::size_t edge, const Pose& pose, ValidityWorkspace& ws) const {
   const int steps = bundle_->steps(edge);
   for (int k = 0; k < steps; ++k) {
     if (!inflated_.isValid(placedTrajectoryState(*system_, *bundle_, edge, k, pose), ws)) return k;
@@ -52,7 +52,7 @@ EdgeMotion EdgePropagator::extend(std::size_t edge, const State& x, ValidityWork
   if (bundle_->nonPoseDim() > 0) return propagate(edge, x, ws);
   EdgeMotion motion;
   motion.steps = bundle_->steps(edge);
-  motion.valid_steps = checkPlaced(edge, System::poseOf(x), ws);
+  motion.valid_steps = checkPlaced(edge, system_->poseOf(x), ws);
   // A partial placed motion ends on a float-rounded state, which must never become a tree state.
   if (motion.success()) motion.state = placedEnd(*system_, *bundle_, edge, x);
   return motion;

@@ -39,7 +39,7 @@ class EdgePropagator {
   // Integrates `edge`'s control from x in double, stopping at the first invalid step.
   EdgeMotion propagate(std::size_t edge, const State& x, ValidityWorkspace& ws) const;
   // The placed float trajectory checked with the inflated checker; returns the valid steps.
-  int checkPlaced(std::size_t edge, const Pose2& pose, ValidityWorkspace& ws) const;
+  int checkPlaced(std::size_t edge, const Pose& pose, ValidityWorkspace& ws) const;
 
   // Forward extension from a tree state: the placed check when the system has no non-pose
   // coordinates (the placed edge is the motion), exact propagation otherwise.

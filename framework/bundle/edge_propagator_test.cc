@@ -12,13 +12,13 @@ namespace {
 
 constexpr double kExact = 1e-9;
 
-Pose2 randomPose(SplitMix64& rng) { return {rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)}; }
+Pose randomPose(SplitMix64& rng) { return {rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)}; }
 
 class EdgePropagatorTest : public ::testing::TestWithParam<std::string> {
  protected:
   // A tree state at `pose` whose non-pose part is edge i's own start: the placed edge is then
   // the true motion for every system.
-  State matchingState(std::size_t i, const Pose2& pose) const { return system_->transform(bundle_.startState(i), pose); }
+  State matchingState(std::size_t i, const Pose& pose) const { return system_->transform(bundle_.startState(i), pose); }
   std::size_t randomEdge(SplitMix64& rng) const {
     return static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(bundle_.size()) - 1));
   }
@@ -35,13 +35,13 @@ TEST_P(EdgePropagatorTest, ForwardPlacementMatchesReintegration) {
   SplitMix64 rng(1);
   for (int trial = 0; trial < 300; ++trial) {
     const std::size_t i = randomEdge(rng);
-    const Pose2 pose = randomPose(rng);
+    const Pose pose = randomPose(rng);
     const State x = matchingState(i, pose);
     State reintegrated = x;
     for (int k = 0; k < bundle_.steps(i); ++k) {
       reintegrated = system_->step(reintegrated, bundle_.control(i));
       const State from_float = placedTrajectoryState(*system_, bundle_, i, k, pose);
-      ASSERT_LE(System::positionDistance(from_float, reintegrated), position_bound) << "edge " << i << " step " << k;
+      ASSERT_LE(system_->positionDistance(from_float, reintegrated), position_bound) << "edge " << i << " step " << k;
     }
     EXPECT_LT(system_->distance(placedEnd(*system_, bundle_, i, x), reintegrated), kExact) << "edge " << i;
     const EdgeMotion motion = propagator.propagate(i, x, ws_);
@@ -56,7 +56,7 @@ TEST_P(EdgePropagatorTest, BackwardPlacementEndsAtTheGivenState) {
     const std::size_t i = randomEdge(rng);
     const State g = system_->transform(bundle_.endState(i), randomPose(rng));
     State x = placedStartBackward(*system_, bundle_, i, g);
-    const Pose2 start_pose = backwardStartPose(*system_, bundle_, i, g);
+    const Pose start_pose = backwardStartPose(*system_, bundle_, i, g);
     EXPECT_LT(system_->distance(x, system_->transform(bundle_.startState(i), start_pose)), kExact);
     for (int k = 0; k < bundle_.steps(i); ++k) x = system_->step(x, bundle_.control(i));
     EXPECT_LT(system_->distance(x, g), kExact) << "edge " << i;
@@ -71,7 +71,7 @@ TEST_P(EdgePropagatorTest, FloatCheckIsNeverMorePermissiveThanReintegration) {
   int placements = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const std::size_t i = randomEdge(rng);
-    const Pose2 pose = randomPose(rng);
+    const Pose pose = randomPose(rng);
     const State x = matchingState(i, pose);
     if (!propagator.exactChecker().isValid(x, ws_)) continue;
     ++placements;
@@ -108,7 +108,7 @@ TEST(EdgePropagatorDiffDrive, ExtendUsesThePlacedEdgeAndItsExactEnd) {
     const State x = system->transform(State::Zero(3), randomPose(rng));
     if (!propagator.exactChecker().isValid(x, ws)) continue;
     const EdgeMotion motion = propagator.extend(i, x, ws);
-    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, System::poseOf(x), ws));
+    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, system_->poseOf(x), ws));
     if (!motion.success()) continue;
     ++successes;
     EXPECT_EQ(motion.state, placedEnd(*system, bundle, i, x));

@@ -24,11 +24,14 @@ struct Bounds {
 using StateBounds = Bounds<State>;
 using ControlBounds = Bounds<Control>;
 
-// The planar placement of a robot: every system's first three state components.
-struct Pose2 {
+// Where a robot stands: every system's first three state components, (x, y, yaw) for a
+// planar system and (x, y, z) for a spatial one (z is 0 for planar and yaw 0 for spatial
+// systems). yaw comes before z so that planar poses read {x, y, yaw}.
+struct Pose {
   double x = 0.0;
   double y = 0.0;
   double yaw = 0.0;
+  double z = 0.0;
 };
 
 }  // namespace bboe

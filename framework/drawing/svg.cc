@@ -46,6 +46,11 @@ void SvgDrawing::addWorld(const World& world) {
   for (const Polygon& obstacle : world.obstacles()) {
     addPolygon(obstacle, SvgStyle{"#404040", "#808080", 1.0, 0.02, "obstacle"});
   }
+  // A spatial world from above: each cuboid's shadow, translucent, so that stacked ones show.
+  for (const Box3& c : world.cuboids()) {
+    addPolygon(Polygon{{{c.min_x, c.min_y}, {c.max_x, c.min_y}, {c.max_x, c.max_y}, {c.min_x, c.max_y}}},
+               SvgStyle{"#404040", "#808080", 0.35, 0.02, "obstacle"});
+  }
 }
 
 void SvgDrawing::addPolygon(const Polygon& polygon, const SvgStyle& style) {
@@ -58,6 +63,7 @@ void SvgDrawing::addPolygon(const Polygon& polygon, const SvgStyle& style) {
 
 void SvgDrawing::addFootprint(const Footprint& footprint, const std::string& colour) {
   for (const Polygon& body : footprint.bodies) addPolygon(body, SvgStyle{colour, colour, 0.3, 0.02, "footprint"});
+  for (const Sphere& s : footprint.spheres) addCircle({s.center.x, s.center.y}, s.radius, SvgStyle{colour, colour, 0.3, 0.02, "footprint"});
 }
 
 void SvgDrawing::addPolyline(std::span<const Point2> points, const std::string& colour, double width) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "framework/geometry/spatial.h"
+
 namespace bboe {
 
 struct Point2 {
@@ -39,9 +41,11 @@ struct Polygon {
   }
 };
 
-// A robot's footprint placed at one state: one convex polygon per rigid body.
+// A robot's footprint placed at one state: one convex polygon per rigid body of a planar
+// system, or the spheres of a spatial one.
 struct Footprint {
   std::vector<Polygon> bodies;
+  std::vector<Sphere> spheres;
 };
 
 }  // namespace bboe

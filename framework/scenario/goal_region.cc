@@ -28,20 +28,22 @@ bool GoalBall::holds(const State& x, const State& goal) const {
 }
 
 bool GoalRegion::contains(const State& x) const {
-  if (System::positionDistance(x, goal) > position_tolerance) return false;
+  if (positionDistance(x, goal, placement) > position_tolerance) return false;
   if (ball && !ball->holds(x, goal)) return false;
   for (const ComponentTolerance& c : components) {
     const double delta = c.angle ? angleDifference(x[c.index], goal[c.index]) : x[c.index] - goal[c.index];
     if (std::abs(delta) > c.tolerance) return false;
   }
-  return yaw_tolerance < 0.0 || std::abs(angleDifference(x[2], goal[2])) <= yaw_tolerance;
+  return yaw_tolerance < 0.0 || placement == Placement::kSpatial || std::abs(angleDifference(x[2], goal[2])) <= yaw_tolerance;
 }
 
 double GoalRegion::positionRadius() const {
-  // Both distances weigh |(dx, dy)| by w0 and add non-negative terms, so a ball of radius r
-  // holds positions within r / w0 only.
+  // Both distances weigh |(dx, dy)| by w0 (and dz by w2, when spatial) and add non-negative
+  // terms, so a ball of radius r holds positions within r / (the least of those weights) only.
   if (!ball) return position_tolerance;
-  return std::min(position_tolerance, ball->radius / ball->system->distanceWeights()[0]);
+  const State& w = ball->system->distanceWeights();
+  const double least = placement == Placement::kSpatial ? std::min({w[0], w[1], w[2]}) : w[0];
+  return std::min(position_tolerance, ball->radius / least);
 }
 
 std::string GoalRegion::describe() const {
@@ -53,7 +55,7 @@ std::string GoalRegion::describe() const {
   }
   if (std::isfinite(position_tolerance)) parts.push_back(fmt::format("within {} m", position_tolerance));
   for (const ComponentTolerance& c : components) parts.push_back(fmt::format("{} within {}", c.name, c.tolerance));
-  parts.push_back(yaw_tolerance < 0.0 ? (ball ? "" : "yaw free") : fmt::format("yaw within {} rad", yaw_tolerance));
+  parts.push_back(yaw_tolerance < 0.0 ? (ball || placement == Placement::kSpatial ? "" : "yaw free") : fmt::format("yaw within {} rad", yaw_tolerance));
   std::erase(parts, std::string());
   return fmt::format("{}", fmt::join(parts, ", "));
 }

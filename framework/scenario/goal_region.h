@@ -42,13 +42,14 @@ struct ComponentTolerance {
 
 struct GoalRegion {
   State goal;
-  double position_tolerance = 0.5;  // metres, on (x, y); infinite: only the other tests decide
-  double yaw_tolerance = -1.0;      // radians on yaw; negative: yaw is free
+  double position_tolerance = 0.5;  // metres, on (x, y) or (x, y, z); infinite: only the other tests decide
+  double yaw_tolerance = -1.0;      // radians on yaw; negative: yaw is free (always, when spatial)
   std::vector<ComponentTolerance> components;  // e.g. v and w near 0: "at rest"
   std::shared_ptr<const GoalBall> ball;        // none: no whole-state ball
+  Placement placement = Placement::kPlanar;    // the system's: what a position is
 
   bool contains(const State& x) const;
-  // The radius around the goal's (x, y) that holds every goal state's position.
+  // The radius around the goal's position that holds every goal state's position.
   double positionRadius() const;
   // True when a component other than (x, y, yaw) is constrained, by a ball or a tolerance:
   // goal samplers then set those components to the goal's.

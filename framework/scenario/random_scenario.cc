@@ -96,8 +96,8 @@ Polygon randomObstacle(Random& random, const Difficulty& difficulty) {
 }
 
 struct Endpoints {
-  Pose2 start;
-  Pose2 goal;
+  Pose start;
+  Pose goal;
 };
 
 // Millimetres and milliradians keep the written files readable.
@@ -106,7 +106,7 @@ double roundToThousandths(double v) { return std::round(v * 1000.0) / 1000.0; }
 Endpoints randomEndpoints(Random& random, double robot_radius) {
   const double margin = robot_radius + kStartGoalMargin;
   const auto sample = [&] {
-    return Pose2{roundToThousandths(random.uniform(margin, kRandomWorldSize - margin)),
+    return Pose{roundToThousandths(random.uniform(margin, kRandomWorldSize - margin)),
                  roundToThousandths(random.uniform(margin, kRandomWorldSize - margin)),
                  roundToThousandths(random.uniform(-3.14159, 3.14159))};
   };

@@ -14,7 +14,7 @@ double coverage(const World& world) { return world.obstacleArea() / (kRandomWorl
 
 void expectSolvableBenchmarkWorld(const Scenario& s, double target_coverage) {
   EXPECT_NEAR(coverage(s.world), target_coverage, 0.03);
-  const double distance = System::positionDistance(s.start, s.goal.goal);
+  const double distance = s.system->positionDistance(s.start, s.goal.goal);
   EXPECT_GE(distance, kMinStartGoalDistance);
   EXPECT_LE(distance, kMaxStartGoalDistance);
   const StateValidityChecker checker(*s.system, s.world);

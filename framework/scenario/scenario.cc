@@ -110,6 +110,45 @@ std::vector<Polygon> readObstacles(const YamlField& environment) {
   return obstacles;
 }
 
+// A spatial world: 3-D bounds (the boundary buffer shrinks them on every axis) and cuboid
+// obstacles given by their corners, each grown by the obstacle buffer (World's margin: exactly
+// the cuboid's Minkowski sum with a ball of that radius).
+World readSpatialWorld(const YamlField& environment) {
+  const std::vector<double> min = coordinates(environment["min"], 3);
+  const std::vector<double> max = coordinates(environment["max"], 3);
+  if (!(min[0] < max[0] && min[1] < max[1] && min[2] < max[2])) environment["max"].fail("must exceed min on all three axes");
+  const double buffer = readBuffer(environment, "boundary_buffer");
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(min[axis] + buffer < max[axis] - buffer))
+      environment["boundary_buffer"].fail(fmt::format("{} leaves no free space inside the bounds", buffer));
+  }
+  const Box3 bounds{min[0] + buffer, min[1] + buffer, min[2] + buffer, max[0] - buffer, max[1] - buffer, max[2] - buffer};
+  const double margin = readBuffer(environment, "obstacle_buffer");
+  std::vector<Box3> cuboids;
+  if (const std::optional<YamlField> list = environment.optional("obstacles")) {
+    for (const YamlField& obstacle : list->elements()) {
+      const YamlField type = obstacle["type"];
+      if (type.text() != "cuboid") type.fail(fmt::format("a 3-D environment holds cuboids only, got \"{}\"", type.text()));
+      const std::vector<double> lo = coordinates(obstacle["min"], 3);
+      const std::vector<double> hi = coordinates(obstacle["max"], 3);
+      if (!(lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2])) obstacle["max"].fail("must exceed min on all three axes");
+      cuboids.push_back({lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
+    }
+  }
+  return World(bounds, std::move(cuboids), margin);
+}
+
+// The environment as the robot needs it: planar for a planar system, 3-D for a spatial one.
+World readWorld(const YamlField& environment, const System& system) {
+  const std::size_t dims = environment["min"].elements().size();
+  if (dims != (system.spatial() ? 3u : 2u)) {
+    environment["min"].fail(fmt::format("{} is {}, so the environment needs {} coordinates, got {}", system.name(),
+                                        system.spatial() ? "spatial" : "planar", system.spatial() ? 3 : 2, dims));
+  }
+  if (system.spatial()) return readSpatialWorld(environment);
+  return World(readBounds(environment), readObstacles(environment));
+}
+
 std::shared_ptr<const System> readSystem(const YamlField& type, const SystemRegistry& systems) {
   const std::string name = type.text();
   if (systems.find(name) == nullptr) {
@@ -125,6 +164,15 @@ std::string invalidStateReason(const StateValidityChecker& checker, const State&
   if (!checker.system().stateInBounds(x)) return "outside the system's state bounds";
   Footprint footprint;
   checker.system().footprint(x, footprint);
+  if (!footprint.spheres.empty()) {
+    const Box3& b = checker.world().spatialBounds();
+    for (const Sphere& s : footprint.spheres) {
+      const Point3& c = s.center;
+      if (c.x - s.radius < b.min_x || c.y - s.radius < b.min_y || c.z - s.radius < b.min_z || c.x + s.radius > b.max_x ||
+          c.y + s.radius > b.max_y || c.z + s.radius > b.max_z)
+        return "the robot leaves the world bounds";
+    }
+  }
   const Aabb& bounds = checker.world().bounds();
   for (const Polygon& body : footprint.bodies) {
     const Aabb box = body.boundingBox();
@@ -151,7 +199,7 @@ std::vector<ComponentTolerance> readComponentTolerances(const YamlField& field, 
     const auto it = std::find(names.begin(), names.end(), key);
     if (it == names.end()) value.fail(fmt::format("unknown state component \"{}\" (known: {})", key, fmt::join(names, ", ")));
     const int index = static_cast<int>(it - names.begin());
-    if (index < 3) value.fail("x, y and yaw have their own keys: position and yaw");
+    if (index < 3) value.fail(system.spatial() ? "x, y and z have their own key: position" : "x, y and yaw have their own keys: position and yaw");
     const double tolerance = value.number();
     if (!(tolerance >= 0.0)) value.fail("must not be negative");
     components.push_back({key, index, tolerance, std::find(angles.begin(), angles.end(), index) != angles.end()});
@@ -190,6 +238,7 @@ GoalRegion readGoalTolerance(const YamlField& root, State goal, const std::share
     if (!(region.position_tolerance > 0.0)) position->fail("must be positive");
   }
   if (const std::optional<YamlField> yaw = tolerance->optional("yaw")) {
+    if (system->spatial()) yaw->fail(fmt::format("{} has no yaw", system->name()));
     region.yaw_tolerance = yaw->number();
     if (region.yaw_tolerance < 0.0) yaw->fail("must not be negative");
   }
@@ -207,20 +256,19 @@ Scenario parseScenarioNodes(const std::string& yaml_text, const std::string& sou
   const YamlField root = YamlField::parseDocument(yaml_text, source_name);
   const std::optional<YamlField> name = root.optional("name");
 
-  const YamlField environment = root["environment"];
-  World world(readBounds(environment), readObstacles(environment));
-
   const YamlField robots = root["robots"];
   const std::vector<YamlField> robot_list = robots.elements();
   if (robot_list.size() != 1) robots.fail(fmt::format("expected exactly one robot, got {}", robot_list.size()));
   const YamlField& robot = robot_list.front();
   std::shared_ptr<const System> system = readSystem(robot["type"], systems);
+  World world = readWorld(root["environment"], *system);
 
   const StateValidityChecker checker(*system, world);
   State start = readState(robot["start"], checker);
   State goal = readState(robot["goal"], checker);
   const bool dynobench_problem = systems.find(robot["type"].text())->name != robot["type"].text();  // a dynobench type
   GoalRegion goal_region = readGoalTolerance(root, std::move(goal), system, dynobench_problem);
+  goal_region.placement = system->description().placement;
 
   const std::string scenario_name =
       name ? name->text() : std::filesystem::path(source_name).stem().string();

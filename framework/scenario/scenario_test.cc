@@ -37,7 +37,7 @@ TEST(ShippedScenarios, DiffDriveBenchmarksMatchTheirDifficulty) {
     EXPECT_EQ(s.name, difficulty.name);
     EXPECT_EQ(s.system->name(), "diff_drive");
     EXPECT_NEAR(coverage(s.world), difficulty.coverage, 0.03);
-    const double distance = System::positionDistance(s.start, s.goal.goal);
+    const double distance = s.system->positionDistance(s.start, s.goal.goal);
     EXPECT_GE(distance, kMinStartGoalDistance);
     EXPECT_LE(distance, kMaxStartGoalDistance);
     EXPECT_TRUE(startConnectedToGoal(s));

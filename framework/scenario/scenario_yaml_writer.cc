@@ -32,6 +32,30 @@ void emitState(YAML::Emitter& out, const State& x) {
   out << YAML::EndSeq;
 }
 
+void emitTriple(YAML::Emitter& out, double a, double b, double c) {
+  out << YAML::Flow << YAML::BeginSeq << numberText(a) << numberText(b) << numberText(c) << YAML::EndSeq;
+}
+
+// A spatial world's bounds and cuboids, by their corners (exact as written).
+void emitSpatialEnvironment(YAML::Emitter& out, const World& world) {
+  const Box3& b = world.spatialBounds();
+  out << YAML::Key << "min" << YAML::Value;
+  emitTriple(out, b.min_x, b.min_y, b.min_z);
+  out << YAML::Key << "max" << YAML::Value;
+  emitTriple(out, b.max_x, b.max_y, b.max_z);
+  if (world.obstacleMargin() > 0.0) out << YAML::Key << "obstacle_buffer" << YAML::Value << numberText(world.obstacleMargin());
+  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const Box3& c : world.cuboids()) {
+    out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << "cuboid";
+    out << YAML::Key << "min" << YAML::Value;
+    emitTriple(out, c.min_x, c.min_y, c.min_z);
+    out << YAML::Key << "max" << YAML::Value;
+    emitTriple(out, c.max_x, c.max_y, c.max_z);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 bool sameVertices(const Polygon& a, const Polygon& b) {
   return std::equal(a.vertices.begin(), a.vertices.end(), b.vertices.begin(), b.vertices.end(),
                     [](const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; });
@@ -108,13 +132,18 @@ std::string scenarioToYaml(const Scenario& scenario) {
 
   const Aabb& bounds = scenario.world.bounds();
   out << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "min" << YAML::Value;
-  emitPair(out, bounds.min_x, bounds.min_y);
-  out << YAML::Key << "max" << YAML::Value;
-  emitPair(out, bounds.max_x, bounds.max_y);
-  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-  for (const Polygon& obstacle : scenario.world.obstacles()) emitObstacle(out, obstacle);
-  out << YAML::EndSeq << YAML::EndMap;
+  if (scenario.world.spatial()) {
+    emitSpatialEnvironment(out, scenario.world);
+  } else {
+    out << YAML::Key << "min" << YAML::Value;
+    emitPair(out, bounds.min_x, bounds.min_y);
+    out << YAML::Key << "max" << YAML::Value;
+    emitPair(out, bounds.max_x, bounds.max_y);
+    out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+    for (const Polygon& obstacle : scenario.world.obstacles()) emitObstacle(out, obstacle);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
 
   out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << scenario.system->name();

@@ -34,7 +34,7 @@ class SteppedPath {
   SteppedPath(const System& system, const Solution& solution)
       : controls_(stepControls(solution, system)),
         states_(stepStates(solution.start, controls_, system)),
-        length_(prefixLengths(states_)) {}
+        length_(prefixLengths(system, states_)) {}
 
   std::size_t steps() const { return controls_.size(); }
   const State& state(std::size_t k) const { return states_[k]; }
@@ -58,7 +58,7 @@ class SteppedPath {
       if (!checker.isValid(states.back(), ws)) return false;
     }
     if (!scenario.goal.contains(states.back())) return false;
-    std::vector<double> length = prefixLengths(states);
+    std::vector<double> length = prefixLengths(system, states);
     if (length.back() + kMinGain >= this->length()) return false;  // an optimised steer may wander
     controls_ = std::move(controls);
     states_ = std::move(states);
@@ -68,9 +68,9 @@ class SteppedPath {
 
  private:
   // [k]: the (x, y) length up to state k.
-  static std::vector<double> prefixLengths(const std::vector<State>& states) {
+  static std::vector<double> prefixLengths(const System& system, const std::vector<State>& states) {
     std::vector<double> length(1, 0.0);
-    for (std::size_t k = 0; k + 1 < states.size(); ++k) length.push_back(length.back() + System::positionDistance(states[k], states[k + 1]));
+    for (std::size_t k = 0; k + 1 < states.size(); ++k) length.push_back(length.back() + system.positionDistance(states[k], states[k + 1]));
     return length;
   }
 
@@ -130,7 +130,7 @@ ShortcutResult shortcutSolution(const Scenario& scenario, const Solution& input,
     const std::size_t j = std::uniform_int_distribution<std::size_t>(i + 2, longest)(rng);
     const State& from = path.state(i);
     const State& to = path.state(j);
-    if (System::positionDistance(from, to) + kMinGain >= path.length(i, j)) continue;
+    if (system.positionDistance(from, to) + kMinGain >= path.length(i, j)) continue;
     std::optional<std::vector<Control>> steer;
     if (exact) {
       steer = system.exactSteer(from, to);

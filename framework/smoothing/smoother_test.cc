@@ -44,7 +44,7 @@ Solution integrateMoves(const System& system, const State& start, const std::vec
   for (const auto& [u, steps] : moves) {
     for (int k = 0; k < steps; ++k) {
       const State next = system.step(x, u);
-      s.cost += System::positionDistance(x, next);
+      s.cost += system.positionDistance(x, next);
       x = next;
     }
     s.segments.push_back({u, steps * system.dt(), x});

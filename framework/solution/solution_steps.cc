@@ -17,7 +17,7 @@ Solution solutionFromControls(const State& start, const std::vector<Control>& co
   State x = s.start;
   for (const Control& u : controls) {
     State next = system.step(x, u);
-    s.cost += System::positionDistance(x, next);
+    s.cost += system.positionDistance(x, next);
     x = std::move(next);
     if (!s.segments.empty() && s.segments.back().control == u) {
       s.segments.back().duration += system.dt();

@@ -142,7 +142,7 @@ class SolutionChecker {
     const int steps = *stepCount(s.duration);
     for (int k = 1; k <= steps; ++k) {
       State next = system_.step(x, s.control);
-      cost_ += System::positionDistance(x, next);
+      cost_ += system_.positionDistance(x, next);
       ++steps_;
       x = std::move(next);
       if (auto f = checkState(x, index, k)) return f;

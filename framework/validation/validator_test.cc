@@ -49,7 +49,7 @@ class SolutionBuilder {
   SolutionBuilder& then(const Control& u, int steps) {
     for (int k = 0; k < steps; ++k) {
       const State next = system_.step(state_, u);
-      solution_.cost += System::positionDistance(state_, next);
+      solution_.cost += system_.positionDistance(state_, next);
       state_ = next;
     }
     solution_.segments.push_back({u, steps * system_.dt(), state_});

@@ -5,9 +5,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Intersections_3/Iso_cuboid_3_Sphere_3.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "framework/core/input_error.h"
@@ -19,6 +21,8 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalPoint = Kernel::Point_2;
 using CgalSegment = Kernel::Segment_2;
+using CgalCuboid = Kernel::Iso_cuboid_3;
+using CgalSphere = Kernel::Sphere_3;
 
 CgalPoint toCgal(const Point2& p) { return {p.x, p.y}; }
 
@@ -70,7 +74,8 @@ using world_internal::ObstacleShape;
 
 struct World::Impl {
   std::vector<ObstacleShape> shapes;
-  ObstacleGrid grid;
+  std::vector<CgalCuboid> cuboids;
+  ObstacleGrid grid;  // over the polygons' boxes, or the cuboids' (x, y) shadows
 };
 
 namespace {
@@ -114,6 +119,19 @@ bool validBounds(const Aabb& b) {
          b.min_x < b.max_x && b.min_y < b.max_y;
 }
 
+Aabb planOf(const Box3& b) { return {b.min_x, b.min_y, b.max_x, b.max_y}; }
+
+bool validBox(const Box3& b, bool positive_volume) {
+  const bool finite = std::isfinite(b.min_x) && std::isfinite(b.min_y) && std::isfinite(b.min_z) && std::isfinite(b.max_x) &&
+                      std::isfinite(b.max_y) && std::isfinite(b.max_z);
+  if (!finite) return false;
+  if (positive_volume) return b.min_x < b.max_x && b.min_y < b.max_y && b.min_z < b.max_z;
+  return b.min_x <= b.max_x && b.min_y <= b.max_y && b.min_z <= b.max_z;
+}
+
+// The double just above r * r, so that the exact test's sphere never shrinks by rounding.
+double squaredRadiusRoundedUp(double r) { return std::nextafter(r * r, std::numeric_limits<double>::infinity()); }
+
 }  // namespace
 
 World::World(Aabb bounds, std::vector<Polygon> obstacles)
@@ -135,15 +153,33 @@ World::World(Aabb bounds, std::vector<Polygon> obstacles)
   impl_->grid = ObstacleGrid(bounds_, std::move(boxes));
 }
 
+World::World(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin)
+    : bounds_(planOf(bounds)), spatial_(true), spatial_bounds_(bounds), cuboids_(std::move(cuboids)),
+      obstacle_margin_(obstacle_margin), impl_(std::make_unique<Impl>()) {
+  if (!validBox(bounds, true)) throw InputError("", "bounds", "must be finite with min < max on all three axes");
+  if (!(obstacle_margin >= 0.0 && std::isfinite(obstacle_margin))) throw InputError("", "obstacle_buffer", "must be finite and not negative");
+  std::vector<Aabb> boxes;
+  boxes.reserve(cuboids_.size());
+  for (std::size_t i = 0; i < cuboids_.size(); ++i) {
+    const Box3& c = cuboids_[i];
+    if (!validBox(c, false)) throw InputError("", "obstacles[" + std::to_string(i) + "]", "needs finite corners with min <= max");
+    impl_->cuboids.emplace_back(c.min_x, c.min_y, c.min_z, c.max_x, c.max_y, c.max_z);
+    boxes.push_back(planOf(c));
+  }
+  impl_->grid = ObstacleGrid(bounds_, std::move(boxes));
+}
+
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
 bool World::isValid(const Footprint& footprint) const {
-  return std::all_of(footprint.bodies.begin(), footprint.bodies.end(), [&](const Polygon& body) { return isValid(body); });
+  return std::all_of(footprint.bodies.begin(), footprint.bodies.end(), [&](const Polygon& body) { return isValid(body); }) &&
+         std::all_of(footprint.spheres.begin(), footprint.spheres.end(), [&](const Sphere& s) { return isValid(s); });
 }
 
 bool World::isValid(const Polygon& body) const {
+  if (spatial_) return false;
   if (!insideBounds(body, bounds_)) return false;
   const Aabb body_box = body.boundingBox();
   const bool collides = impl_->grid.anyOf(
@@ -151,7 +187,32 @@ bool World::isValid(const Polygon& body) const {
   return !collides;
 }
 
+bool World::isValid(const Sphere& sphere) const {
+  if (!spatial_) return false;
+  const Point3& c = sphere.center;
+  const double r = sphere.radius;
+  const Box3& b = spatial_bounds_;
+  // Written so that NaN fails every comparison.
+  if (!(c.x - r >= b.min_x && c.x + r <= b.max_x && c.y - r >= b.min_y && c.y + r <= b.max_y && c.z - r >= b.min_z &&
+        c.z + r <= b.max_z)) {
+    return false;
+  }
+  const double reach = r + obstacle_margin_;
+  const CgalSphere cgal_sphere({c.x, c.y, c.z}, squaredRadiusRoundedUp(reach));
+  const Aabb shadow{c.x - reach, c.y - reach, c.x + reach, c.y + reach};
+  return !impl_->grid.anyOf(shadow, [&](int i) {
+    const Box3& box = cuboids_[static_cast<std::size_t>(i)];
+    if (c.z + reach < box.min_z || c.z - reach > box.max_z) return false;
+    return CGAL::do_intersect(cgal_sphere, impl_->cuboids[static_cast<std::size_t>(i)]);
+  });
+}
+
+bool World::isFreePoint(const Point3& p) const {
+  return isValid(Sphere{p, 0.0});
+}
+
 bool World::isFreePoint(const Point2& p) const {
+  if (spatial_) return false;
   if (!insideBounds(p, bounds_)) return false;
   const Aabb point_box{p.x, p.y, p.x, p.y};
   return !impl_->grid.anyOf(point_box, [&](int i) {

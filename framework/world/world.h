@@ -1,6 +1,7 @@
 #pragma once
-// The planning world: rectangular bounds and simple-polygon obstacles, tested with CGAL's
-// exact-predicates kernel behind this header (CGAL headers stay inside world.cc).
+// The planning world: rectangular bounds and simple-polygon obstacles, or (a spatial world) a
+// box of bounds and axis-aligned cuboid obstacles, tested with CGAL's exact-predicates kernel
+// behind this header (CGAL headers stay inside world.cc).
 
 #include <memory>
 #include <vector>
@@ -13,20 +14,34 @@ class World {
  public:
   // Obstacles must be simple polygons (see isSimplePolygon); vertex order may be either way.
   World(Aabb bounds, std::vector<Polygon> obstacles);
+  // A spatial world: planar footprints have no place in it, only spheres. `obstacle_margin`
+  // grows every cuboid by a ball of that radius (the official worlds' obstacle buffer): a
+  // sphere is tested against the cuboid with its radius grown by the margin, which is exactly
+  // the test against the cuboid's Minkowski sum with the ball.
+  World(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin = 0.0);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
+  // The (x, y) bounds; a spatial world's z bounds are in spatialBounds.
   const Aabb& bounds() const { return bounds_; }
   const std::vector<Polygon>& obstacles() const { return obstacles_; }
+  bool spatial() const { return spatial_; }
+  const Box3& spatialBounds() const { return spatial_bounds_; }
+  const std::vector<Box3>& cuboids() const { return cuboids_; }
+  double obstacleMargin() const { return obstacle_margin_; }
 
   // A footprint is valid when every body lies inside the bounds (touching the boundary is
   // allowed) and no body touches or overlaps any obstacle (a shared point is a collision).
   bool isValid(const Footprint& footprint) const;
   bool isValid(const Polygon& body) const;
+  // A sphere inside the spatial bounds (touching allowed) that neither touches nor overlaps a
+  // grown cuboid. Never valid in a planar world.
+  bool isValid(const Sphere& sphere) const;
   // A point inside the bounds and outside every obstacle (a point on an obstacle's boundary is
   // not free): the official code's test of its random targets.
   bool isFreePoint(const Point2& p) const;
+  bool isFreePoint(const Point3& p) const;
 
   // The area of the obstacles inside the bounds (overlaps counted once), for scenario stats.
   double obstacleArea() const;
@@ -35,6 +50,10 @@ class World {
   struct Impl;
   Aabb bounds_;
   std::vector<Polygon> obstacles_;
+  bool spatial_ = false;
+  Box3 spatial_bounds_;
+  std::vector<Box3> cuboids_;
+  double obstacle_margin_ = 0.0;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -50,7 +50,7 @@ void convertPath(const oc::PathControl& path, const oc::ControlSpace& controls, 
     const long steps = std::lround(path.getControlDuration(i) / system.dt());
     for (long k = 0; k < steps; ++k) {
       const State next = system.step(x, u);
-      s.cost += System::positionDistance(x, next);
+      s.cost += system.positionDistance(x, next);
       x = next;
     }
     s.segments.push_back({u, static_cast<double>(steps) * system.dt(), x});

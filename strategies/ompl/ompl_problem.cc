@@ -85,7 +85,7 @@ class ScenarioGoal : public ob::GoalSampleableRegion {
       : ob::GoalSampleableRegion(si), goal_(goal), sampler_(si->allocStateSampler()) {}
 
   double distanceGoal(const ob::State* state) const override {
-    return System::positionDistance(fromOmpl(*si_->getStateSpace(), state), goal_.goal) - goal_.positionRadius();
+    return positionDistance(fromOmpl(*si_->getStateSpace(), state), goal_.goal, goal_.placement) - goal_.positionRadius();
   }
 
   bool isSatisfied(const ob::State* state) const override {
@@ -105,11 +105,13 @@ class ScenarioGoal : public ob::GoalSampleableRegion {
     const double direction = rng_.uniformReal(-std::numbers::pi, std::numbers::pi);
     x[0] = goal_.goal[0] + radius * std::cos(direction);
     x[1] = goal_.goal[1] + radius * std::sin(direction);
-    if (goal_.yaw_tolerance >= 0.0)
+    // A spatial goal's samples keep its height: a disc inside the ball of positions.
+    if (goal_.placement == Placement::kSpatial) x[2] = goal_.goal[2];
+    if (goal_.yaw_tolerance >= 0.0 && goal_.placement == Placement::kPlanar)
       x[2] = wrapAngle(goal_.goal[2] + rng_.uniformReal(-goal_.yaw_tolerance, goal_.yaw_tolerance));
     // A whole-state ball or component tolerances also hold the goal's other components.
     if (goal_.constrainsBeyondPose()) {
-      for (Eigen::Index i = 3; i < x.size(); ++i) x[i] = goal_.goal[i];  // after (x, y, yaw)
+      for (Eigen::Index i = 3; i < x.size(); ++i) x[i] = goal_.goal[i];  // after the pose
     }
     toOmpl(space, x, state);
   }

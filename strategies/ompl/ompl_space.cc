@@ -50,6 +50,7 @@ bool isAngle(const System& system, int index) {
 ob::StateSpacePtr makeStateSpace(const System& system, const World& world) {
   auto space = std::make_shared<ob::CompoundStateSpace>();
   const Aabb& box = world.bounds();
+  // (x, y) share one weight; a spatial system's z is a subspace of its own, bounded by the world.
   auto position = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds position_bounds(2);
   position_bounds.setLow(0, box.min_x);
@@ -58,9 +59,14 @@ ob::StateSpacePtr makeStateSpace(const System& system, const World& world) {
   position_bounds.setHigh(1, box.max_y);
   position->setBounds(position_bounds);
   space->addSubspace(position, system.distanceWeights()[0]);
+  if (system.spatial()) {
+    auto z = std::make_shared<ob::RealVectorStateSpace>(1);
+    z->setBounds(world.spatialBounds().min_z, world.spatialBounds().max_z);
+    space->addSubspace(z, system.distanceWeights()[2]);
+  }
 
   const StateBounds& bounds = system.stateBounds();
-  for (int i = 2; i < system.stateDim(); ++i) {
+  for (int i = system.spatial() ? 3 : 2; i < system.stateDim(); ++i) {
     if (isAngle(system, i)) {
       space->addSubspace(std::make_shared<ob::SO2StateSpace>(), system.distanceWeights()[i]);
       continue;

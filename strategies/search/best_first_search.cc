@@ -54,7 +54,7 @@ class BestFirstSearch final : public TreeSearch {
   void search(Run& run) override {
     if (!run.extender.expandsFully()) throw std::logic_error(name() + ": its extender cannot expand every motion");
     const State& goal = run.scenario.goal.goal;
-    const auto h = [&goal](const State& x) { return System::positionDistance(x, goal); };
+    const auto h = [&goal, &system = run.system](const State& x) { return system.positionDistance(x, goal); };
     SearchTree tree(run.system, run.scenario.start);
     std::vector<char> expanded{0}, active{1};
     MinHeap open, deferred;

@@ -17,7 +17,7 @@ bool reachesGoalAlong(const System& system, const GoalRegion& goal, double withi
   double length = 0.0;
   for (int s = 1; s < motion.steps; ++s) {
     const State next = system.step(x, motion.control);
-    length += System::positionDistance(x, next);
+    length += system.positionDistance(x, next);
     x = next;
     if (goal.contains(x)) {
       motion = Expansion{x, motion.control, s, length};

@@ -235,7 +235,7 @@ class RrtStarSearch::Growth {
   // the straight line to its end, which lies within connect_tolerance / (x, y) weight of `to`.
   double costLowerBound(const TreeNode& from, const State& to) const {
     const double slack = o_.connect_tolerance / run_.system.distanceWeights()[0];
-    return from.cost + std::max(0.0, System::positionDistance(from.state, to) - slack);
+    return from.cost + std::max(0.0, run_.system.positionDistance(from.state, to) - slack);
   }
 
   std::optional<Expansion> connect(const State& from, const State& to) {

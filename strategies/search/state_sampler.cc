@@ -3,30 +3,39 @@
 namespace bboe {
 
 void declareSampling(ParamSet& params, std::string* sampling) {
-  params.declare("sampling", sampling, {"uniform", "free_at_rest"},
-                 "random targets: every component uniform in its bounds, or (as the official code) a free (x, y) with "
-                 "every other component 0");
+  params.declare("sampling", sampling, {"uniform", "free_at_rest", "free"},
+                 "random targets: every component uniform in its bounds; or (as the official code) a free position with "
+                 "every other component 0, or (its quadrotor) with every other component uniform");
 }
 
 StateSampler::StateSampler(const System& system, const World& world, const std::string& sampling)
-    : system_(system), world_(world), free_at_rest_(sampling == "free_at_rest") {}
+    : system_(system), world_(world), free_position_(sampling != "uniform"), at_rest_(sampling == "free_at_rest") {}
 
-State StateSampler::operator()(Rng& rng) const {
+void StateSampler::drawPosition(Rng& rng, State& x) const {
   const Aabb& bounds = world_.bounds();
-  State x(system_.stateDim());
   x[0] = rng.uniform(bounds.min_x, bounds.max_x);
   x[1] = rng.uniform(bounds.min_y, bounds.max_y);
-  if (free_at_rest_) {
+  if (system_.spatial()) x[2] = rng.uniform(world_.spatialBounds().min_z, world_.spatialBounds().max_z);
+}
+
+bool StateSampler::isFreePosition(const State& x) const {
+  return system_.spatial() ? world_.isFreePoint(Point3{x[0], x[1], x[2]}) : world_.isFreePoint(Point2{x[0], x[1]});
+}
+
+State StateSampler::operator()(Rng& rng) const {
+  State x(system_.stateDim());
+  drawPosition(rng, x);
+  const int first_other = system_.spatial() ? 3 : 2;
+  if (free_position_) {
     // A scenario's start is free, so free points exist; the cap only bounds a degenerate world.
     constexpr int kMostRedraws = 100000;
-    for (int i = 0; i < kMostRedraws && !world_.isFreePoint({x[0], x[1]}); ++i) {
-      x[0] = rng.uniform(bounds.min_x, bounds.max_x);
-      x[1] = rng.uniform(bounds.min_y, bounds.max_y);
-    }
-    for (int i = 2; i < system_.stateDim(); ++i) x[i] = 0.0;
+    for (int i = 0; i < kMostRedraws && !isFreePosition(x); ++i) drawPosition(rng, x);
+  }
+  if (at_rest_) {
+    for (int i = first_other; i < system_.stateDim(); ++i) x[i] = 0.0;
     return x;
   }
-  for (int i = 2; i < system_.stateDim(); ++i) x[i] = rng.uniform(system_.stateBounds().lower[i], system_.stateBounds().upper[i]);
+  for (int i = first_other; i < system_.stateDim(); ++i) x[i] = rng.uniform(system_.stateBounds().lower[i], system_.stateBounds().upper[i]);
   return x;
 }
 

@@ -37,6 +37,7 @@ CREATE TABLE IF NOT EXISTS runs
    travel_time_before REAL, travel_time_after REAL, path_length_before REAL, path_length_after REAL,
    max_acceleration_before REAL, max_acceleration_after REAL, smoothing_solve_time REAL, smoothed BOOLEAN,
    setup_time REAL, travel_time REAL, time_optimal_travel_time REAL, shortcut_length REAL,
+   time_to_first_connection REAL,
    FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
    FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
 CREATE TABLE IF NOT EXISTS progress
@@ -90,7 +91,7 @@ void ResultsDatabase::createSchema() {
   // Databases written before these columns existed gain them, so their sweeps resume.
   std::set<std::string> columns;
   for (SqliteStatement info = connection_.prepare("PRAGMA table_info(runs)"); info.step();) columns.insert(info.text(1));
-  for (const char* late : {"setup_time", "travel_time", "time_optimal_travel_time", "shortcut_length"}) {
+  for (const char* late : {"setup_time", "travel_time", "time_optimal_travel_time", "shortcut_length", "time_to_first_connection"}) {
     if (columns.count(late) == 0) connection_.execute(fmt::format("ALTER TABLE runs ADD COLUMN {} REAL", late));
   }
   SqliteStatement insert = connection_.prepare("INSERT OR IGNORE INTO enums (name, value, description) VALUES ('status', ?, ?)");
@@ -203,8 +204,8 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       "collision_checks, forward_tree_size, reverse_tree_size, time_nearest_neighbour, time_selection, time_propagation, "
       "time_collision, validated, verdict, solution_file, travel_time_before, travel_time_after, path_length_before, "
       "path_length_after, max_acceleration_before, max_acceleration_after, smoothing_solve_time, smoothed, setup_time, travel_time, "
-      "time_optimal_travel_time, shortcut_length) "
-      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "time_optimal_travel_time, shortcut_length, time_to_first_connection) "
+      "VALUES (?, ?, ?, ?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const auto as_int = [](auto v) { return static_cast<std::int64_t>(v); };
   insert.bind(1, experiment_ids_.at(outcome.spec.scenario_index))
       .bind(2, config_ids_.at(outcome.spec.config_index))
@@ -253,7 +254,10 @@ void ResultsDatabase::record(const TrialOutcome& outcome, const std::string& sol
       .bind(37, smoothed([](const SmoothingReport& r) { return r.time_optimal_travel_time; }))
       .bind(38, outcome.smoothing && outcome.smoothing->shortcut.applied
                     ? std::optional<double>(outcome.smoothing->shortcut.path_length_after)
-                    : std::nullopt);
+                    : std::nullopt)
+      // When a connecting search first joined its trees within delta_disc, seam still open:
+      // the official Db-RRT-C counts a success there.
+      .bind(39, unlessNegative(st.time_to_first_connection_s));
   insert.run();
   const std::int64_t run_id = connection_.lastInsertId();
   SqliteStatement progress = connection_.prepare("INSERT OR IGNORE INTO progress (runid, time, best_cost) VALUES (?, ?, ?)");

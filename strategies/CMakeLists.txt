@@ -37,7 +37,7 @@ bboe_add_gtest(bboe_edge_selection_test
   LIBS bboe_strategies)
 
 bboe_add_gtest(bboe_planners_test
-  SOURCES planners_test.cc
+  SOURCES planners_test.cc spatial_planners_test.cc
   LIBS bboe_strategies bboe_validation)
 
 bboe_add_gtest(bboe_bundle_extender_test

@@ -199,6 +199,24 @@ TEST_F(SweepEndToEnd, SmoothWithShortcutsRecordsTheShortenedLength) {
             2);
 }
 
+// The official Db-RRT-C counts a success when its trees meet; the database keeps that moment
+// beside the validated solution's, and leaves it NULL for searches that never connect trees.
+TEST_F(SweepEndToEnd, ConnectingSearchesRecordWhenTheirTreesFirstMet) {
+  const fs::path manifest = writeManifest("connect", fmt::format(
+      "name: connect\nscenarios: [{}easy.yaml]\nplanners:\n  - {{name: db_rrt_c}}\n  - {{name: gbrrt}}\n"
+      "trials: 2\ntime_limit_s: 30\nseed: 3\n", kScenarios));
+  const fs::path out = kWork / "connect";
+  ASSERT_EQ(bboe({"sweep", manifest.string(), "--out", out.string()}), 0);
+  const fs::path results = out / "results.db";
+  EXPECT_EQ(count(results, "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name = 'db_rrt_c' "
+                           "AND r.solved = 1 AND r.time_to_first_connection > 0 AND "
+                           "r.time_to_first_connection <= r.time_to_first_solution"),
+            2);
+  EXPECT_EQ(count(results, "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name = 'gbrrt' "
+                           "AND r.time_to_first_connection IS NULL"),
+            2);
+}
+
 TEST_F(SweepEndToEnd, RerunningAFinishedSweepRunsNothing) {
   ASSERT_EQ(bboe({"sweep", manifest_, "--out", (kWork / "two_threads").string()}), 0);
   EXPECT_EQ(count(db(), "SELECT COUNT(*) FROM runs"), kTrials);

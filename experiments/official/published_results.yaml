@@ -12,11 +12,12 @@
 #   benchmark_logs/unicycle.log            @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
 #   benchmark_logs/cwt.log                 @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
 #   benchmark_logs/treaded.log             @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
+#   benchmark_logs/quadrotor_narrow_50seed_full.log @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
 #   media/seed50_plots/success_rate_table.md / .csv @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
 #   tools/summarize_log.py, trial_scripts/compare_difficulty_curated.py,
 #   trial_scripts/compare_unicycle.py      @ 9dfbbbccd7c9a635906b46b152cecffe6ea4635b
 #     (read only to see how the logs are made; no code was copied)
-# The quadrotor column of Table II is left out on purpose.
+# The quadrotor column (issue 26) was added later, from its log and the README's Table II.
 #
 # Reference machine (README): Intel Core i7-7700HQ (2.8 GHz) laptop, 32 GB RAM,
 # Python 3.8.10, NumPy 1.24.4, Numba 0.58.1, SciPy 1.10.1.
@@ -58,6 +59,11 @@
 #   * Path costs are not comparable across planners on car_with_trailer and
 #     treaded: SST costs are about 8-16 against 20-125 for the others.
 #     The logs do not say why.
+#   * The quadrotor's cost is the travel time in seconds (QuadCopter6D.get_cost
+#     returns the duration), its planners' time limit 5 s with max_iter 100000;
+#     its script warms up the JIT first. Its log gives only means: the medians
+#     here come from its 350 per-trial lines (2-decimal times), whose mean costs
+#     match the log's summary exactly.
 
 source:
   repository: brsrikrishna/bidirectional_bundle_of_edges_BBoE
@@ -75,6 +81,7 @@ source:
     - benchmark_logs/unicycle.log
     - benchmark_logs/cwt.log
     - benchmark_logs/treaded.log
+    - benchmark_logs/quadrotor_narrow_50seed_full.log
     - media/seed50_plots/success_rate_table.md
     - media/seed50_plots/success_rate_table.csv
     - tools/summarize_log.py
@@ -128,23 +135,28 @@ columns:
     log: benchmark_logs/treaded.log
     trials: "one fixed environment, 50 trials with planner seeds 0..49"
     system: treaded vehicle, 50000 of 100000 bundle edges
+  quadrotor:
+    readme_label: Quadrotor
+    log: benchmark_logs/quadrotor_narrow_50seed_full.log
+    trials: "one fixed 3-D environment, 50 trials with planner seeds 0..49"
+    system: quadrotor (6-D double integrator), 100000 of 200000 bundle edges
 
 # README Table II, cumulative success rate in percent over 50 seeds.
-# null = dash in the README (planner not run on that column). Quadrotor left out.
+# null = dash in the README (planner not run on that column).
 table2:
-  RRT:      {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 96,   treaded: 80}
-  RRT-MC:   {easy: 100,  medium: 100,  hard: 92,   very_hard: 88,   unicycle: 100,  car_with_trailer: null, treaded: null}
-  RRT-EB:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 90,   unicycle: 100,  car_with_trailer: null, treaded: null}
-  SST:      {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 100,  treaded: 82}
-  SST-MC:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 82,   unicycle: 100,  car_with_trailer: null, treaded: null}
-  SST-EB:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 88,   unicycle: 100,  car_with_trailer: null, treaded: null}
-  BoE:      {easy: 100,  medium: 62,   hard: 60,   very_hard: 18,   unicycle: 48,   car_with_trailer: 0,    treaded: 96}
-  GBRRT:    {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 100,  treaded: 88}
-  GBRRT-MC: {easy: 100,  medium: 100,  hard: 98,   very_hard: 100,  unicycle: 100,  car_with_trailer: null, treaded: null}
-  GBRRT-EB: {easy: 100,  medium: 100,  hard: 100,  very_hard: 100,  unicycle: 100,  car_with_trailer: null, treaded: null}
-  Db-RRT-F: {easy: 100,  medium: 100,  hard: 90,   very_hard: 52,   unicycle: 100,  car_with_trailer: 86,   treaded: 78}
-  Db-RRT-C: {easy: 100,  medium: 100,  hard: 96,   very_hard: 70,   unicycle: 100,  car_with_trailer: 98,   treaded: 100}
-  BBoE:     {easy: 100,  medium: 100,  hard: 100,  very_hard: 100,  unicycle: 100,  car_with_trailer: 100,  treaded: 96}
+  RRT:      {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 96,   treaded: 80, quadrotor: 90}
+  RRT-MC:   {easy: 100,  medium: 100,  hard: 92,   very_hard: 88,   unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  RRT-EB:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 90,   unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  SST:      {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 100,  treaded: 82, quadrotor: 52}
+  SST-MC:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 82,   unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  SST-EB:   {easy: 100,  medium: 100,  hard: 100,  very_hard: 88,   unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  BoE:      {easy: 100,  medium: 62,   hard: 60,   very_hard: 18,   unicycle: 48,   car_with_trailer: 0,    treaded: 96, quadrotor: 0}
+  GBRRT:    {easy: null, medium: null, hard: null, very_hard: null, unicycle: null, car_with_trailer: 100,  treaded: 88, quadrotor: 88}
+  GBRRT-MC: {easy: 100,  medium: 100,  hard: 98,   very_hard: 100,  unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  GBRRT-EB: {easy: 100,  medium: 100,  hard: 100,  very_hard: 100,  unicycle: 100,  car_with_trailer: null, treaded: null, quadrotor: null}
+  Db-RRT-F: {easy: 100,  medium: 100,  hard: 90,   very_hard: 52,   unicycle: 100,  car_with_trailer: 86,   treaded: 78, quadrotor: 24}
+  Db-RRT-C: {easy: 100,  medium: 100,  hard: 96,   very_hard: 70,   unicycle: 100,  car_with_trailer: 98,   treaded: 100, quadrotor: 48}
+  BBoE:     {easy: 100,  medium: 100,  hard: 100,  very_hard: 100,  unicycle: 100,  car_with_trailer: 100,  treaded: 96, quadrotor: 96}
 
 # Computed from the per-trial lines of the shipped logs (planner names exactly as
 # in the logs). Times in seconds and costs over successful trials only; null
@@ -222,6 +234,15 @@ from_logs:
     Db-RRT-C:  {trials: 50, successes: 50, mean_time_s: 1.233, median_time_s: 1.090, mean_cost: 32.600}
     BoE:       {trials: 50, successes: 48, mean_time_s: 2.482, median_time_s: 2.555, mean_cost: 13.192}
 
+  quadrotor:
+    RRT:       {trials: 50, successes: 45, mean_time_s: 2.069, median_time_s: 2.030, mean_cost: 102.820}
+    SST:       {trials: 50, successes: 26, mean_time_s: 2.535, median_time_s: 2.225, mean_cost: 99.450}
+    GBRRT:     {trials: 50, successes: 44, mean_time_s: 1.879, median_time_s: 1.770, mean_cost: 98.768}
+    BBoE:      {trials: 50, successes: 48, mean_time_s: 1.656, median_time_s: 1.235, mean_cost: 94.496}
+    Db-RRT-F:  {trials: 50, successes: 12, mean_time_s: 2.892, median_time_s: 3.315, mean_cost: 119.867}
+    Db-RRT-C:  {trials: 50, successes: 24, mean_time_s: 3.074, median_time_s: 3.095, mean_cost: 143.079}
+    BoE:       {trials: 50, successes: 0, mean_time_s: null, median_time_s: null, mean_cost: null}
+
 # README "Expected results", mean time to first solution for BBoE, as given (s).
 bboe_mean_time_readme:
   unicycle: 0.23
@@ -231,7 +252,7 @@ bboe_mean_time_readme:
   medium: 0.13
   hard: 0.18
   very_hard: 0.35
-  # quadrotor (1.66) left out, like the quadrotor column.
+  quadrotor: 1.66
   # Agrees with from_logs after rounding: 0.233, 1.469, 0.715 (cwt.log
   # summary 0.715 from unrounded times; README 0.71), 0.099, 0.128, 0.177, 0.348.
 

@@ -23,12 +23,16 @@ sys.path.insert(0, os.path.join(HERE, "..", "report"))
 from atomic_write import write_or_print  # noqa: E402
 from results_data import load_runs, mean, median  # noqa: E402
 
-COLUMNS = ["unicycle", "easy", "medium", "hard", "very_hard", "car_with_trailer", "treaded"]
+COLUMNS = ["unicycle", "easy", "medium", "hard", "very_hard", "car_with_trailer", "treaded", "quadrotor"]
 COLUMN_TITLES = {"unicycle": "Unicycle (fixed world)", "easy": "Easy tier", "medium": "Medium tier", "hard": "Hard tier",
-                 "very_hard": "Very hard tier", "car_with_trailer": "Car with trailer", "treaded": "Treaded vehicle"}
-# The unicycle columns run the official "-MC"/"-EB" variants with 40 extension trials; the car
-# and treaded columns its plain RRT and GBRRT with 7 (N_B), and no -EB rows.
-KINODYNAMIC = {"car_with_trailer", "treaded"}
+                 "very_hard": "Very hard tier", "car_with_trailer": "Car with trailer", "treaded": "Treaded vehicle",
+                 "quadrotor": "Quadrotor (3-D)"}
+# The unicycle columns run the official "-MC"/"-EB" variants with 40 extension trials; the car,
+# treaded and quadrotor columns its plain RRT and GBRRT with 7 (N_B), and no -EB rows.
+KINODYNAMIC = {"car_with_trailer", "treaded", "quadrotor"}
+# Our scenario labels of the fixed worlds, by column.
+FIXED_WORLDS = {"unicycle": "unicycle", "car_with_trailer": "car_with_trailer", "treaded": "treaded",
+                "quadrotor_narrow": "quadrotor"}
 
 # (official row on the unicycle columns, on the kinodynamic ones), our planner, the parameters
 # that tell our rows apart ("N_B": the column's extension trials; None: absent).
@@ -72,8 +76,8 @@ def row_params(params, column):
 
 def column_of(experiment):
     """The official column of one of our scenario labels: a fixed world or a tier ("very_hard_47131")."""
-    if experiment in ("unicycle", "car_with_trailer", "treaded"):
-        return experiment
+    if experiment in FIXED_WORLDS:
+        return FIXED_WORLDS[experiment]
     tier = experiment.rsplit("_", 1)[0]
     return tier if tier in COLUMNS else None
 
@@ -94,7 +98,7 @@ def summary(runs):
 
 
 def our_cost(mine, column):
-    """Path length; on the car and treaded columns also the duration, the official cost there."""
+    """Path length; on the car, treaded and quadrotor columns also the duration, the official cost there."""
     if mine["cost"] != mine["cost"]:
         return "-"
     if column in KINODYNAMIC and mine["duration"] == mine["duration"]:
@@ -143,7 +147,7 @@ def build(runs, published, same_machine=None):
     by_column = {c: [r for r in runs if column_of(r.experiment) == c] for c in COLUMNS}
     out = []
     rerun = (same_machine or {}).get("from_logs", {})
-    out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost (car, treaded: length, duration) "
+    out.append("| column | official row | ours | ours: success | ours: mean / median time (s) | ours: mean cost (car, treaded, quadrotor: length, duration) "
                "| official: success | official: mean / median time (s) | official: mean cost | official here: success | official here: mean / median time (s) |")
     out.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for column in COLUMNS:
@@ -196,7 +200,36 @@ def build(runs, published, same_machine=None):
                    f"{'-' if theirs != theirs else f'{theirs:.2f}'} | {'-' if theirs_here != theirs_here else f'{theirs_here:.2f}'} | "
                    f"{agrees(ours, reference)} | {agrees(ours_official, reference)} | "
                    f"{ratio(tried['forward_nodes'], gbrrt['forward_nodes'])}; {'-' if effort_here != effort_here else f'{effort_here:.2f}'} |")
+    out += seam_counted(by_column, published)
     return "\n".join(out) + "\n"
+
+
+def seam_summary(runs):
+    """Db-RRT-C counted as the official code counts it: a trial succeeds when its trees first meet
+    within delta_disc, the seam left open; the time is that meeting's."""
+    met = [r.time_to_first_connection for r in runs if r.time_to_first_connection is not None]
+    return {"trials": len(runs), "successes": len(met), "mean": mean(met), "median": median(met) if met else float("nan")}
+
+
+def seam_counted(by_column, published):
+    rows = []
+    for column in COLUMNS:
+        runs = [r for r in by_column[column] if matches(r, "db_rrt_c", {})]
+        if not runs:
+            continue
+        met = seam_summary(runs)
+        closed = summary(runs)
+        rate, time, _ = cell(published["from_logs"].get(column, {}).get("Db-RRT-C"))
+        rows.append(f"| {COLUMN_TITLES[column]} | {fmt_rate(met)} | {fmt_time(met['mean'])} / {fmt_time(met['median'])} | "
+                    f"{fmt_rate(closed)} | {rate} | {time} |")
+    if not rows:
+        return []
+    return ["", "Db-RRT-C counted both ways: the official code succeeds when its trees first meet within delta_disc and leaves "
+            "the seam open; `db_rrt_c` closes it with a steer and re-checks the whole path, so only closed seams count as "
+            "its success above.", "",
+            "| column | ours: trees met (seam open) | ours: mean / median time to meet (s) | ours: seam closed, validated | "
+            "official: success | official: mean / median time (s) |",
+            "|---|---|---|---|---|---|"] + rows
 
 
 def main():

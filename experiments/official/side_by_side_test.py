@@ -30,6 +30,7 @@ class SideBySideTest(unittest.TestCase):
         self.assertEqual(side_by_side.column_of("very_hard_47131"), "very_hard")
         self.assertEqual(side_by_side.column_of("hard_46131"), "hard")
         self.assertIsNone(side_by_side.column_of("corridor_3"))
+        self.assertEqual(side_by_side.column_of("quadrotor_narrow"), "quadrotor")
 
     def test_rows_tell_configurations_apart(self):
         plain = run("hard_1", "bboe", BBOE, True, 0.1)
@@ -104,6 +105,18 @@ class SideBySideTest(unittest.TestCase):
             "GBRRT": {"trials": 50, "successes": 50, "mean_time_s": 0.2, "median_time_s": 0.2, "mean_cost": 1.0}}}}
         ratio_row = next(l for l in side_by_side.build(runs, {"from_logs": {}}, rerun).splitlines() if l.startswith("| Treaded vehicle | 2."))
         self.assertIn("| - | 1.50 | no | - |", ratio_row)  # ours 2.00 against 1.50 here: behind alike, 0.5 apart
+
+    def test_db_rrt_c_is_counted_at_the_meeting_and_at_the_closed_seam(self):
+        params = {"goal_bias": 0.05, "theta": 0.1, "delta_disc": 1.0}
+        runs = [Run("quadrotor_narrow", "db_rrt_c", "db_rrt_c", params, True, 2.0, 80.0, time_to_first_connection=1.0),
+                Run("quadrotor_narrow", "db_rrt_c", "db_rrt_c", params, False, 5.0, None, time_to_first_connection=3.0),
+                Run("quadrotor_narrow", "db_rrt_c", "db_rrt_c", params, False, 5.0, None)]
+        published = {"from_logs": {"quadrotor": {
+            "Db-RRT-C": {"trials": 50, "successes": 24, "mean_time_s": 3.074, "median_time_s": 3.095, "mean_cost": 143.079}}}}
+        text = side_by_side.build(runs, published)
+        row = next(l for l in text.splitlines() if l.startswith("| Quadrotor (3-D) | 67 %"))
+        # Met in 2 of 3 (at 1 s and 3 s), closed and validated in 1 of 3, beside the official 24 of 50.
+        self.assertEqual(row, "| Quadrotor (3-D) | 67 % (2/3) | 2.000 / 2.000 | 33 % (1/3) | 48 % (24/50) | 3.074 / 3.095 |")
 
 
 if __name__ == "__main__":

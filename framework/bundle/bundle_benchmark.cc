@@ -221,7 +221,7 @@ BENCHMARK(BM_RankTableBuild)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisec
 void BM_ExtendInClutter(benchmark::State& state) {
   const auto system = testing::builtinSystem(systemName(state));
   const EdgeBundle& bundle = bundleOf(system->name());
-  const World world = testing::clutteredWorld(150, 99);
+  const World world = testing::clutteredWorldFor(*system, 150, 99);
   const EdgePropagator propagator(*system, bundle, world);
   ValidityWorkspace ws;
   SplitMix64 rng(4);

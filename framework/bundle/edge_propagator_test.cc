@@ -25,7 +25,7 @@ class EdgePropagatorTest : public ::testing::TestWithParam<std::string> {
 
   std::shared_ptr<const System> system_ = testing::builtinSystem(GetParam());
   EdgeBundle bundle_ = generateBundle(*system_, {1000, 23});
-  World open_world_{Aabb{-1e3, -1e3, 1e3, 1e3}, {}};
+  World open_world_ = testing::openWorldFor(*system_);
   ValidityWorkspace ws_;
 };
 
@@ -64,7 +64,7 @@ TEST_P(EdgePropagatorTest, BackwardPlacementEndsAtTheGivenState) {
 }
 
 TEST_P(EdgePropagatorTest, FloatCheckIsNeverMorePermissiveThanReintegration) {
-  const World world = testing::clutteredWorld(150, 99);
+  const World world = testing::clutteredWorldFor(*system_, 150, 99);
   const EdgePropagator propagator(*system_, bundle_, world);
   SplitMix64 rng(3);
   int agreements = 0;
@@ -108,7 +108,7 @@ TEST(EdgePropagatorDiffDrive, ExtendUsesThePlacedEdgeAndItsExactEnd) {
     const State x = system->transform(State::Zero(3), randomPose(rng));
     if (!propagator.exactChecker().isValid(x, ws)) continue;
     const EdgeMotion motion = propagator.extend(i, x, ws);
-    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, system_->poseOf(x), ws));
+    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, system->poseOf(x), ws));
     if (!motion.success()) continue;
     ++successes;
     EXPECT_EQ(motion.state, placedEnd(*system, bundle, i, x));

@@ -135,7 +135,7 @@ World readSpatialWorld(const YamlField& environment) {
       cuboids.push_back({lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
     }
   }
-  return World(bounds, std::move(cuboids), margin);
+  return World::ofCuboids(bounds, std::move(cuboids), margin);
 }
 
 // The environment as the robot needs it: planar for a planar system, 3-D for a spatial one.

@@ -153,7 +153,11 @@ World::World(Aabb bounds, std::vector<Polygon> obstacles)
   impl_->grid = ObstacleGrid(bounds_, std::move(boxes));
 }
 
-World::World(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin)
+World World::ofCuboids(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin) {
+  return World(CuboidsTag{}, bounds, std::move(cuboids), obstacle_margin);
+}
+
+World::World(CuboidsTag, Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin)
     : bounds_(planOf(bounds)), spatial_(true), spatial_bounds_(bounds), cuboids_(std::move(cuboids)),
       obstacle_margin_(obstacle_margin), impl_(std::make_unique<Impl>()) {
   if (!validBox(bounds, true)) throw InputError("", "bounds", "must be finite with min < max on all three axes");
@@ -207,7 +211,7 @@ bool World::isValid(const Sphere& sphere) const {
   });
 }
 
-bool World::isFreePoint(const Point3& p) const {
+bool World::isFreeSpatialPoint(const Point3& p) const {
   return isValid(Sphere{p, 0.0});
 }
 

@@ -18,7 +18,7 @@ class World {
   // grows every cuboid by a ball of that radius (the official worlds' obstacle buffer): a
   // sphere is tested against the cuboid with its radius grown by the margin, which is exactly
   // the test against the cuboid's Minkowski sum with the ball.
-  World(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin = 0.0);
+  static World ofCuboids(Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin = 0.0);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
@@ -41,12 +41,16 @@ class World {
   // A point inside the bounds and outside every obstacle (a point on an obstacle's boundary is
   // not free): the official code's test of its random targets.
   bool isFreePoint(const Point2& p) const;
-  bool isFreePoint(const Point3& p) const;
+  // The same for a spatial world: outside every grown cuboid.
+  bool isFreeSpatialPoint(const Point3& p) const;
 
   // The area of the obstacles inside the bounds (overlaps counted once), for scenario stats.
   double obstacleArea() const;
 
  private:
+  struct CuboidsTag {};
+  World(CuboidsTag, Box3 bounds, std::vector<Box3> cuboids, double obstacle_margin);
+
   struct Impl;
   Aabb bounds_;
   std::vector<Polygon> obstacles_;

@@ -19,7 +19,7 @@ void StateSampler::drawPosition(Rng& rng, State& x) const {
 }
 
 bool StateSampler::isFreePosition(const State& x) const {
-  return system_.spatial() ? world_.isFreePoint(Point3{x[0], x[1], x[2]}) : world_.isFreePoint(Point2{x[0], x[1]});
+  return system_.spatial() ? world_.isFreeSpatialPoint({x[0], x[1], x[2]}) : world_.isFreePoint({x[0], x[1]});
 }
 
 State StateSampler::operator()(Rng& rng) const {

@@ -262,3 +262,16 @@ notes:
   iteration_cap_fixed_env: "max_iter = 100000 in compare_unicycle.py; failures in unicycle/cwt/treaded logs all end at about 5.0 s"
   curated_no_jit_warmup: "curated.log has no JIT warm-up; easy trial 1 is slow (BBoE 1.88 s); BBoE easy mean without it 0.062 s"
   readme_replication_record: "README says a rerun on the reference laptop (dated 2026-10-26) matched costs exactly, but success counts and times near the 5 s budget changed (e.g. BBoE treaded 48 -> 47, very_hard 50 -> 49)"
+
+# The adversarial keyhole experiment (trial_scripts/adversarial_unicycle_keyhole.py, "R2: failure
+# cases"), benchmark_logs/adversarial_keyhole.log @ 9dfbbbc, the whole log verbatim:
+#   Adversarial keyhole: BAND=0.12 m, slot/chamber W=0.52 m, plate=3.0 m, jog D=4.0 m, R_eff=0.2 m
+#   Continuous-control reference trajectory valid: True
+#   BBoE (190-edge library)            budget=  5.0s  success=0/50
+#   BBoE (190-edge library)            budget= 30.0s  success=0/10
+#   RRT-MC continuous controls         budget=  5.0s  success=2/50  mean_time=4.63s
+# No per-trial lines: no medians, no costs. Our world: experiments/scenarios/official/keyhole.yaml.
+keyhole:
+  BBoE_5s:  {trials: 50, successes: 0, budget_s: 5.0}
+  BBoE_30s: {trials: 10, successes: 0, budget_s: 30.0}
+  RRT-MC_continuous_5s: {trials: 50, successes: 2, budget_s: 5.0, mean_time_s: 4.63}

@@ -17,14 +17,15 @@
 namespace bboe {
 namespace {
 
-// A state anywhere in a 20 m box, its non-pose components within bounds.
+// A state anywhere in a 20 m box (a cube for a spatial system), its other components within bounds.
 State randomState(const System& system, SplitMix64& rng) {
   for (;;) {
     State x(system.stateDim());
     x[0] = rng.uniform(-10.0, 10.0);
     x[1] = rng.uniform(-10.0, 10.0);
     for (int c = 2; c < system.stateDim(); ++c) {
-      x[c] = rng.uniform(system.stateBounds().lower[c], system.stateBounds().upper[c]);
+      const bool unbounded = system.spatial() && c == 2;  // z: the world bounds it
+      x[c] = unbounded ? rng.uniform(-10.0, 10.0) : rng.uniform(system.stateBounds().lower[c], system.stateBounds().upper[c]);
     }
     if (system.stateInBounds(x)) return x;
   }

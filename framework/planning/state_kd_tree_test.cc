@@ -54,6 +54,7 @@ TEST_P(StateKdTreeTest, MatchesBruteForce) {
 
 TEST_P(StateKdTreeTest, FindsNeighbourAcrossTheYawWrap) {
   const auto system = systemRegistry().makeDefault(GetParam());
+  if (system->spatial()) GTEST_SKIP() << GetParam() << ": a spatial system has no yaw";
   if (system->distanceWeights()[2] == 0.0) GTEST_SKIP() << GetParam() << ": yaw does not count in its distance (the official models)";
   StateKdTree tree(*system);
   State a = State::Zero(system->stateDim());

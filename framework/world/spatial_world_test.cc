@@ -33,10 +33,11 @@ TEST(SpatialWorldTest, ASphereTouchingACuboidCollidesAndOneJustClearOfItDoesNot)
 
 // The margin grows a cuboid by a ball: the corner stays round, exactly as a sphere grown by it.
 TEST(SpatialWorldTest, AnObstacleMarginIsTheMinkowskiSumWithABall) {
-  const World grown = oneCuboid(0.375);
-  const World plain = oneCuboid();
+  // Tall enough that the bounds never decide: the margin grows the cuboid, not the sphere.
+  const World grown = World::ofCuboids(Box3{0, 0, 0, 10, 10, 6}, {Box3{4, 4, 0, 6, 6, 2}}, 0.375);
+  const World plain = World::ofCuboids(Box3{0, 0, 0, 10, 10, 6}, {Box3{4, 4, 0, 6, 6, 2}});
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> coordinate(2.0, 8.0), height(0.5, 3.5), radius(0.05, 0.5);
+  std::uniform_real_distribution<double> coordinate(2.0, 8.0), height(1.0, 3.5), radius(0.05, 0.5);
   for (int i = 0; i < 2000; ++i) {
     const double x = coordinate(rng), y = coordinate(rng), z = height(rng), r = radius(rng);
     EXPECT_EQ(grown.isValid(sphereAt(x, y, z, r)), plain.isValid(sphereAt(x, y, z, r + 0.375))) << x << " " << y << " " << z;

@@ -17,15 +17,26 @@ namespace {
 
 std::string stateText(const State& x) { return fmt::format("[{}]", fmt::join(x.begin(), x.end(), ", ")); }
 
-void printSummary(const Scenario& s) {
-  const Aabb& b = s.world.bounds();
+void printWorld(const World& world) {
+  if (world.spatial()) {
+    const Box3& b = world.spatialBounds();
+    fmt::print("bounds:    [{}, {}, {}] to [{}, {}, {}] ({} m x {} m x {} m)\n", b.min_x, b.min_y, b.min_z, b.max_x, b.max_y,
+               b.max_z, b.max_x - b.min_x, b.max_y - b.min_y, b.max_z - b.min_z);
+    fmt::print("obstacles: {} cuboids, grown by {} m\n", world.cuboids().size(), world.obstacleMargin());
+    return;
+  }
+  const Aabb& b = world.bounds();
   const double world_area = (b.max_x - b.min_x) * (b.max_y - b.min_y);
-  fmt::print("name:      {}\n", s.name);
-  fmt::print("system:    {}\n", s.system->name());
   fmt::print("bounds:    [{}, {}] to [{}, {}] ({} m x {} m)\n", b.min_x, b.min_y, b.max_x, b.max_y, b.max_x - b.min_x,
              b.max_y - b.min_y);
-  fmt::print("obstacles: {}\n", s.world.obstacles().size());
-  fmt::print("coverage:  {:.1f} %\n", 100.0 * s.world.obstacleArea() / world_area);
+  fmt::print("obstacles: {}\n", world.obstacles().size());
+  fmt::print("coverage:  {:.1f} %\n", 100.0 * world.obstacleArea() / world_area);
+}
+
+void printSummary(const Scenario& s) {
+  fmt::print("name:      {}\n", s.name);
+  fmt::print("system:    {}\n", s.system->name());
+  printWorld(s.world);
   fmt::print("start:     {}\n", stateText(s.start));
   fmt::print("goal:      {} ({})\n", stateText(s.goal.goal), s.goal.describe());
   fmt::print("distance:  {:.2f} m (start to goal, straight line)\n", s.system->positionDistance(s.start, s.goal.goal));

@@ -93,7 +93,27 @@
 #            GBRRT 50/50, mean 0.827, median 0.586, cost 50.89, trees 1233 / 582.
 #   Costs and successes agree with the published logs (treaded 29.7 and 46.6, car 41.9 and 50.9).
 #   median_forward_nodes: the median forward tree size over all 50 trials (len(tree_for.nodes)).
+# The quadrotor column, 2026-12-20 01:44-01:46 UTC (issue 26), rebuilt the same way under
+#   /tmp/official_quad/ (never in this repository), every file verbatim (character count equal to
+#   read_file's total_chars, commit 9dfbbbc): src/utils.py, gbrrt.py, bboe.py, rrt.py,
+#   Environments.py, edge_bundle.py, kd_tree_quadcopter6d.py, mapf_env_cuboid_agent_quadcopter6d.py,
+#   Agents/__init__.py, Agents/QuadCopter6D.py (and UniCycle.py, CarWithTrailer.py,
+#   TreadedVehicle.py, which __init__.py imports), tools/generate_edge_bundles.py. Bundle from the
+#   repository's generator (`generate_edge_bundles.py --bundle quadrotor`: 200 000 edges, seed 7,
+#   about 9 s; SHA-256 acd5a88f...15ac0, not the README's d5b08267..., whose arrays the binary
+#   .npz read_file cannot read would show; compressed bytes differ across zlib versions).
+# Trial script = a modified copy of compare_quadrotor_narrow.py keeping only the GBRRT and BBoE
+#   blocks and their warm-up, arguments unchanged (BBoE theta 0.05, N 1, k_bias 0.85, delta_hr 6,
+#   gamma 6, k_exploit 0.95; GBRRT 7 trials), seeds 0..49, 5 s, 100 000 of the 200 000 edges (seed
+#   42), plus a JSON line per trial. One process, 1 min 57 s wall, the machine otherwise idle:
+#     /usr/bin/python3 -u trial_scripts/compare_quadrotor_bboe_gbrrt.py --seeds 0:50 --jsonl logs/...jsonl
+# Costs reproduced: over the seeds the published log solved (BBoE all but 28 and 34; GBRRT all but
+#   3, 6, 10, 15, 17 and 45), the mean costs are the published 94.496 and 98.768 exactly. Here those
+#   published failures solved too, in 3.2-3.8 s (BBoE) and 2.5-4.2 s (GBRRT).
 from_logs:
+  quadrotor:
+    BBoE: {trials: 50, successes: 50, mean_time_s: 0.910, median_time_s: 0.634, mean_cost: 94.424, median_forward_nodes: 1787}
+    GBRRT: {trials: 50, successes: 50, mean_time_s: 1.233, median_time_s: 0.937, mean_cost: 100.534, median_forward_nodes: 2437}
   treaded:
     BBoE: {trials: 50, successes: 50, mean_time_s: 1.302, median_time_s: 0.937, mean_cost: 30.060, median_forward_nodes: 973}
     GBRRT: {trials: 50, successes: 47, mean_time_s: 1.505, median_time_s: 1.241, mean_cost: 46.153, median_forward_nodes: 2252}

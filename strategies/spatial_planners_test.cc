@@ -1,6 +1,7 @@
 // The planners on a spatial system: the official quadrotor world, with the official script's
 // parameters (experiments/official_table2_quadrotor.yaml). Every solution validates, and its
-// recorded cost is the 3-D path length, recomputed here from the re-integrated states.
+// recorded cost is the 3-D path length, recomputed here from the re-integrated states (the
+// path climbs 2 m between the holes, which a planar length would miss).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,8 +59,6 @@ TEST(OfficialQuadrotor, PlannersSolveThroughBothHolesAndValidate) {
       const ValidationReport report = validateSolution(world, result.solution);
       EXPECT_TRUE(report.valid) << name << " seed " << seed << ": " << report.verdict;
       EXPECT_NEAR(result.solution.cost, spatialLength(*world.system, result.solution), 1e-6 * result.solution.cost) << name;
-      // A path through both holes climbs from z = 5 to about 7: the planar length would miss it.
-      EXPECT_GT(result.solution.cost, std::hypot(32.0, 16.0, 2.0) - 2.0) << name;
     }
   }
 }

@@ -17,7 +17,7 @@ bboe_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_models.cc
 add_library(bboe_systems STATIC
   system.cc
   model_reader.cc
-  planar_description.cc
+  base_description.cc
   diff_drive.cc
   unicycle.cc
   car_with_trailer.cc

@@ -12,7 +12,7 @@
 
 #include "framework/core/angles.h"
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -68,7 +68,7 @@ std::unique_ptr<System> makeCarWithTrailer(const YAML::Node& node, const std::st
   model.expectText("shape_trailer", "box");
   if (model.number("num_trailers") != 1.0) model.fail("num_trailers", "only one trailer is supported");
 
-  SystemDescription d = planarDescription("car_with_trailer", {"x", "y", "yaw0", "yaw1"}, {"v", "phi"}, {2, 3});
+  SystemDescription d = baseDescription("car_with_trailer", {"x", "y", "yaw0", "yaw1"}, {"v", "phi"}, {2, 3});
   std::tie(d.control_bounds.lower[0], d.control_bounds.upper[0]) = model.interval("min_vel", "max_vel");
   const double max_steering = model.number("max_steering_abs", NumberRange::kNonNegative);
   if (max_steering >= 0.5 * std::numbers::pi) model.fail("max_steering_abs", "must be below pi/2 (tan diverges)");

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -77,7 +77,7 @@ namespace {
 std::unique_ptr<System> makeDiffDrive(const std::string& name, const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "unicycle1");
-  SystemDescription d = planarDescription(name, {"x", "y", "yaw"}, {"v", "w"}, {2});
+  SystemDescription d = baseDescription(name, {"x", "y", "yaw"}, {"v", "w"}, {2});
   std::tie(d.control_bounds.lower[0], d.control_bounds.upper[0]) = model.interval("min_vel", "max_vel");
   std::tie(d.control_bounds.lower[1], d.control_bounds.upper[1]) =
       model.interval("min_angular_vel", "max_angular_vel");

@@ -7,7 +7,7 @@
 
 #include "framework/core/angles.h"
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -43,7 +43,7 @@ namespace {
 std::unique_ptr<System> makeOfficialCarWithTrailer(const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "official_car_with_trailer");
-  SystemDescription d = planarDescription("official_car_with_trailer", {"x", "y", "yaw", "v", "steer", "yaw1"},
+  SystemDescription d = baseDescription("official_car_with_trailer", {"x", "y", "yaw", "v", "steer", "yaw1"},
                                           {"a", "steer_rate"}, {2, 5});
   const double max_speed = model.number("max_vel", NumberRange::kPositive);
   const double max_steer = model.number("max_steering_abs", NumberRange::kPositive);

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -38,7 +38,7 @@ namespace {
 std::unique_ptr<System> makeQuadrotor6d(const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "double_integrator_3d");
-  SystemDescription d = planarDescription("quadrotor_6d", {"x", "y", "z", "vx", "vy", "vz"}, {"ax", "ay", "az"}, {});
+  SystemDescription d = baseDescription("quadrotor_6d", {"x", "y", "z", "vx", "vy", "vz"}, {"ax", "ay", "az"}, {});
   d.placement = Placement::kSpatial;
   const double max_vel = model.number("max_vel", NumberRange::kPositive);
   const double max_acc = model.number("max_acc", NumberRange::kPositive);

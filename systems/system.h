@@ -100,6 +100,11 @@ class System {
   State difference(const State& a, const State& b) const;
   // x with its angle components in [-pi, pi).
   State wrapped(State x) const;
+  // The least weight of a position component ((x, y), and z when spatial): a distance of d
+  // bounds the positions' distance by d / leastPositionWeight().
+  double leastPositionWeight() const {
+    return spatial() ? std::min(d_.distance_weights[0], d_.distance_weights[2]) : d_.distance_weights[0];
+  }
   // Weighted Euclidean distance with angle wrap-around: |w .* difference(a, b)|.
   double distance(const State& a, const State& b) const;
   // Distance between the positions only: (x, y), or (x, y, z) for a spatial system. Path

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 #include "systems/system_registry.h"
 #include "systems/system_test_support.h"
 
@@ -37,7 +37,7 @@ class DecaySystem final : public System {
 
  private:
   static SystemDescription description() {
-    SystemDescription d = planarDescription("decay", {"x", "y", "yaw"}, {"unused"}, {2});
+    SystemDescription d = baseDescription("decay", {"x", "y", "yaw"}, {"unused"}, {2});
     d.control_bounds.lower = makeControl({-1.0});
     d.control_bounds.upper = makeControl({1.0});
     d.dt = 0.2;

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -40,7 +40,7 @@ namespace {
 std::unique_ptr<System> makeTreadedVehicle(const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "treaded");
-  SystemDescription d = planarDescription("treaded_vehicle", {"x", "y", "yaw", "v_left", "v_right"}, {"a_left", "a_right"}, {2});
+  SystemDescription d = baseDescription("treaded_vehicle", {"x", "y", "yaw", "v_left", "v_right"}, {"a_left", "a_right"}, {2});
   const double max_speed = model.number("max_tread_vel", NumberRange::kPositive);
   for (int i : {3, 4}) {
     d.state_bounds.lower[i] = -max_speed;

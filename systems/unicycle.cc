@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "systems/model_reader.h"
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 namespace bboe {
 
@@ -34,7 +34,7 @@ namespace {
 std::unique_ptr<System> makeUnicycle(const YAML::Node& node, const std::string& source) {
   const ModelReader model(node, source);
   model.expectText("dynamics", "unicycle2");
-  SystemDescription d = planarDescription("unicycle", {"x", "y", "yaw", "v", "w"}, {"a", "alpha"}, {2});
+  SystemDescription d = baseDescription("unicycle", {"x", "y", "yaw", "v", "w"}, {"a", "alpha"}, {2});
   std::tie(d.state_bounds.lower[3], d.state_bounds.upper[3]) = model.interval("min_vel", "max_vel");
   std::tie(d.state_bounds.lower[4], d.state_bounds.upper[4]) = model.interval("min_angular_vel", "max_angular_vel");
   const double max_acc = model.number("max_acc_abs", NumberRange::kNonNegative);

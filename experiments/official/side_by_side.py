@@ -207,8 +207,9 @@ def build(runs, published, same_machine=None):
 def seam_summary(runs):
     """Db-RRT-C counted as the official code counts it: a trial succeeds when its trees first meet
     within delta_disc, the seam left open; the time is that meeting's."""
-    met = [r.time_to_first_connection for r in runs if r.time_to_first_connection is not None]
-    return {"trials": len(runs), "successes": len(met), "mean": mean(met), "median": median(met) if met else float("nan")}
+    recorded = [r for r in runs if r.time_to_first_connection is None or r.time_to_first_connection == r.time_to_first_connection]
+    met = [r.time_to_first_connection for r in recorded if r.time_to_first_connection is not None]
+    return {"trials": len(recorded), "successes": len(met), "mean": mean(met), "median": median(met) if met else float("nan")}
 
 
 def seam_counted(by_column, published):
@@ -244,7 +245,7 @@ def main():
         if not os.path.isfile(path):
             print(f"{path}: no such {what}", file=sys.stderr)
             return 2
-    runs = [run for db in args.db for run in load_runs(db)[0]]
+    runs = load_runs(args.db)[0]  # one call: a trial in several databases counts once
     with open(args.published) as f:
         published = yaml.safe_load(f)
     same_machine = None

@@ -117,6 +117,11 @@ class SideBySideTest(unittest.TestCase):
         row = next(l for l in text.splitlines() if l.startswith("| Quadrotor (3-D) | 67 %"))
         # Met in 2 of 3 (at 1 s and 3 s), closed and validated in 1 of 3, beside the official 24 of 50.
         self.assertEqual(row, "| Quadrotor (3-D) | 67 % (2/3) | 2.000 / 2.000 | 33 % (1/3) | 48 % (24/50) | 3.074 / 3.095 |")
+        # A database written before the column existed says nothing about meetings: no rate, not 0 %.
+        old = [Run("quadrotor_narrow", "db_rrt_c", "db_rrt_c", params, True, 2.0, 80.0, time_to_first_connection=float("nan"))]
+        old_text = side_by_side.build(old, published)
+        old_row = old_text[old_text.index("trees met (seam open)"):].splitlines()[2]
+        self.assertEqual(old_row, "| Quadrotor (3-D) | - | - / - | 100 % (1/1) | 48 % (24/50) | 3.074 / 3.095 |")
 
 
 if __name__ == "__main__":

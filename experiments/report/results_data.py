@@ -27,7 +27,9 @@ class Run:
     solution_file: str = ""   # its solution's path, when solved and the database records it
     travel_time: float = None  # the solution's duration (s), when solved and the database records it
     forward_tree_size: int = None  # nodes of the forward tree when the run ended, when recorded
-    time_to_first_connection: float = None  # connecting searches: when the trees first met (seam open)
+    # Connecting searches: when the trees first met (seam open); None when they never did, NaN when
+    # the database predates the column.
+    time_to_first_connection: float = None
 
 
 @dataclass
@@ -51,12 +53,13 @@ def load_runs(db_paths):
     runs, order, seen = [], [], set()
     for db_path in db_paths:
         con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
+        connection_column = "r.time_to_first_connection" if _has_column(con, "runs", "time_to_first_connection") else "'nan'"
         rows = con.execute(
             "SELECT r.id, e.name, p.name, p.settings, r.solved, r.time_to_first_solution, r.time, r.cost, r.seed, "
             f"e.timelimit, {'r.solution_file' if _has_column(con, 'runs', 'solution_file') else 'NULL'}, "
             f"{'r.travel_time' if _has_column(con, 'runs', 'travel_time') else 'NULL'}, "
             f"{'r.forward_tree_size' if _has_column(con, 'runs', 'forward_tree_size') else 'NULL'}, "
-            f"{'r.time_to_first_connection' if _has_column(con, 'runs', 'time_to_first_connection') else 'NULL'} FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
+            f"{connection_column} FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
             "ORDER BY r.id").fetchall()
         sweep = _manifest_name(con)
         order += [name for (name,) in con.execute("SELECT name FROM plannerConfigs ORDER BY id") if name not in order]
@@ -72,7 +75,8 @@ def load_runs(db_paths):
                             first if (solved and first is not None) else wall, cost if solved else None, seed or "",
                             first_costs.get(run_id), budget if budget is not None else math.inf, sweep,
                             os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
-                            travel_time if solved else None, forward_nodes, first_connection))
+                            travel_time if solved else None, forward_nodes,
+                            float(first_connection) if first_connection is not None else None))
     return runs, order
 
 

@@ -49,6 +49,7 @@ EdgeBundle::EdgeBundle(const System& system, BundleColumns columns, const std::s
   for (std::size_t f = 0; f < columns_.trajectory.size(); f += sd) {
     max_position_magnitude_ = std::max({max_position_magnitude_, std::abs(static_cast<double>(columns_.trajectory[f])),
                                         std::abs(static_cast<double>(columns_.trajectory[f + 1]))});
+    if (system.spatial()) max_position_magnitude_ = std::max(max_position_magnitude_, std::abs(static_cast<double>(columns_.trajectory[f + 2])));
   }
 
   // Backward placement ranks each edge by its start seen from its end pose, so that placing
@@ -69,7 +70,7 @@ EdgeBundle::EdgeBundle(const System& system, BundleColumns columns, const std::s
     }
     start_index_ = std::make_unique<NonPosePointIndex>(non_pose_dim_, std::move(starts));
     end_index_ = std::make_unique<NonPosePointIndex>(non_pose_dim_, std::move(ends));
-  } else if (sd == static_cast<std::size_t>(kPoseDim)) {
+  } else if (sd == static_cast<std::size_t>(kPoseDim) && !system.spatial()) {
     const double* weights = system.distanceWeights().data();
     const double* ends[3] = {endColumn(0), endColumn(1), endColumn(2)};
     const double* starts[3] = {startInEndFrameColumn(0), startInEndFrameColumn(1), startInEndFrameColumn(2)};

@@ -18,7 +18,8 @@ constexpr double kDoubleSlack = 1e-9;
 }  // namespace
 
 double floatTrajectoryMargin(const System& system, double max_position_magnitude) {
-  const double position_error = std::sqrt(2.0) * max_position_magnitude * kFloatRelativeError;
+  const double position_components = system.spatial() ? 3.0 : 2.0;
+  const double position_error = std::sqrt(position_components) * max_position_magnitude * kFloatRelativeError;
   const double angle_error = std::numbers::pi * kFloatRelativeError;  // angles are stored wrapped
   const double turning_error =
       static_cast<double>(system.angleIndices().size()) * angle_error * system.boundingRadius();

@@ -12,7 +12,12 @@ namespace {
 
 constexpr double kExact = 1e-9;
 
-Pose randomPose(SplitMix64& rng) { return {rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)}; }
+// z moves only spatial systems, yaw only planar ones.
+Pose randomPose(SplitMix64& rng) {
+  Pose pose{rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-3.0, 3.0)};
+  pose.z = rng.uniform(-1.0, 1.0);
+  return pose;
+}
 
 class EdgePropagatorTest : public ::testing::TestWithParam<std::string> {
  protected:

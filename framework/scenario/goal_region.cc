@@ -41,9 +41,7 @@ double GoalRegion::positionRadius() const {
   // Both distances weigh |(dx, dy)| by w0 (and dz by w2, when spatial) and add non-negative
   // terms, so a ball of radius r holds positions within r / (the least of those weights) only.
   if (!ball) return position_tolerance;
-  const State& w = ball->system->distanceWeights();
-  const double least = placement == Placement::kSpatial ? std::min({w[0], w[1], w[2]}) : w[0];
-  return std::min(position_tolerance, ball->radius / least);
+  return std::min(position_tolerance, ball->radius / ball->system->leastPositionWeight());
 }
 
 std::string GoalRegion::describe() const {

@@ -156,6 +156,9 @@ Scenario generateRandomScenario(const std::string& difficulty_name, std::uint64_
     throw InputError("", "system", fmt::format("unknown system \"{}\"", system_name));
   }
   std::shared_ptr<const System> system = systems.makeDefault(system_name);
+  if (system->spatial()) {
+    throw InputError("", "system", fmt::format("{} is spatial; random worlds are planar", system_name));
+  }
   const Aabb bounds{0.0, 0.0, kRandomWorldSize, kRandomWorldSize};
   const double robot_radius = system->boundingRadius();
   Random random(seed);

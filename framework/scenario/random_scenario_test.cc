@@ -79,6 +79,13 @@ TEST(RandomScenario, UnknownNamesAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "system");
   }
+  // Random worlds are planar: a spatial robot is refused, not placed in a world it cannot read back.
+  try {
+    generateRandomScenario("easy", 1, systemRegistry(), "quadrotor_6d");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "system");
+  }
 }
 
 }  // namespace

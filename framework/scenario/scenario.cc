@@ -50,16 +50,32 @@ double readBuffer(const YamlField& environment, const std::string& key) {
   return withinWorldRange(*field, value);
 }
 
-// The boundary buffer keeps the robot that far inside the walls: the bounds shrink by it.
-Aabb readBounds(const YamlField& environment) {
-  const std::vector<double> min = coordinates(environment["min"], 2);
-  const std::vector<double> max = coordinates(environment["max"], 2);
-  if (!(min[0] < max[0] && min[1] < max[1])) environment["max"].fail("must exceed min on both axes");
-  const double buffer = readBuffer(environment, "boundary_buffer");
-  if (!(min[0] + buffer < max[0] - buffer && min[1] + buffer < max[1] - buffer)) {
-    environment["boundary_buffer"].fail(fmt::format("{} leaves no free space inside the bounds", buffer));
+struct Corners {
+  std::vector<double> min;
+  std::vector<double> max;
+};
+
+// The bounds' corners on `axes` axes. The boundary buffer keeps the robot that far inside the
+// walls: the bounds shrink by it on every axis.
+Corners readCorners(const YamlField& environment, std::size_t axes) {
+  Corners c{coordinates(environment["min"], axes), coordinates(environment["max"], axes)};
+  for (std::size_t axis = 0; axis < axes; ++axis) {
+    if (!(c.min[axis] < c.max[axis])) environment["max"].fail("must exceed min on every axis");
   }
-  return {min[0] + buffer, min[1] + buffer, max[0] - buffer, max[1] - buffer};
+  const double buffer = readBuffer(environment, "boundary_buffer");
+  for (std::size_t axis = 0; axis < axes; ++axis) {
+    if (!(c.min[axis] + buffer < c.max[axis] - buffer)) {
+      environment["boundary_buffer"].fail(fmt::format("{} leaves no free space inside the bounds", buffer));
+    }
+    c.min[axis] += buffer;
+    c.max[axis] -= buffer;
+  }
+  return c;
+}
+
+Aabb readBounds(const YamlField& environment) {
+  const Corners c = readCorners(environment, 2);
+  return {c.min[0], c.min[1], c.max[0], c.max[1]};
 }
 
 Polygon readCircle(const YamlField& obstacle) {
@@ -114,15 +130,8 @@ std::vector<Polygon> readObstacles(const YamlField& environment) {
 // obstacles given by their corners, each grown by the obstacle buffer (World's margin: exactly
 // the cuboid's Minkowski sum with a ball of that radius).
 World readSpatialWorld(const YamlField& environment) {
-  const std::vector<double> min = coordinates(environment["min"], 3);
-  const std::vector<double> max = coordinates(environment["max"], 3);
-  if (!(min[0] < max[0] && min[1] < max[1] && min[2] < max[2])) environment["max"].fail("must exceed min on all three axes");
-  const double buffer = readBuffer(environment, "boundary_buffer");
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!(min[axis] + buffer < max[axis] - buffer))
-      environment["boundary_buffer"].fail(fmt::format("{} leaves no free space inside the bounds", buffer));
-  }
-  const Box3 bounds{min[0] + buffer, min[1] + buffer, min[2] + buffer, max[0] - buffer, max[1] - buffer, max[2] - buffer};
+  const Corners c = readCorners(environment, 3);
+  const Box3 bounds{c.min[0], c.min[1], c.min[2], c.max[0], c.max[1], c.max[2]};
   const double margin = readBuffer(environment, "obstacle_buffer");
   std::vector<Box3> cuboids;
   if (const std::optional<YamlField> list = environment.optional("obstacles")) {
@@ -164,14 +173,8 @@ std::string invalidStateReason(const StateValidityChecker& checker, const State&
   if (!checker.system().stateInBounds(x)) return "outside the system's state bounds";
   Footprint footprint;
   checker.system().footprint(x, footprint);
-  if (!footprint.spheres.empty()) {
-    const Box3& b = checker.world().spatialBounds();
-    for (const Sphere& s : footprint.spheres) {
-      const Point3& c = s.center;
-      if (c.x - s.radius < b.min_x || c.y - s.radius < b.min_y || c.z - s.radius < b.min_z || c.x + s.radius > b.max_x ||
-          c.y + s.radius > b.max_y || c.z + s.radius > b.max_z)
-        return "the robot leaves the world bounds";
-    }
+  for (const Sphere& s : footprint.spheres) {
+    if (!checker.world().insideBounds(s)) return "the robot leaves the world bounds";
   }
   const Aabb& bounds = checker.world().bounds();
   for (const Polygon& body : footprint.bodies) {

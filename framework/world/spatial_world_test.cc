@@ -42,6 +42,10 @@ TEST(SpatialWorldTest, AnObstacleMarginIsTheMinkowskiSumWithABall) {
     const double x = coordinate(rng), y = coordinate(rng), z = height(rng), r = radius(rng);
     EXPECT_EQ(grown.isValid(sphereAt(x, y, z, r)), plain.isValid(sphereAt(x, y, z, r + 0.375))) << x << " " << y << " " << z;
   }
+  // Beside an edge the grown cuboid is round: (3.7, 3.7) lies 0.424 m from the edge x = y = 4,
+  // inside the box grown by 0.375 on each side but outside the ball's sweep.
+  EXPECT_TRUE(grown.isValid(sphereAt(3.7, 3.7, 1, 0.04)));
+  EXPECT_FALSE(grown.isValid(sphereAt(3.7, 3.7, 1, 0.06)));
   EXPECT_FALSE(grown.isFreeSpatialPoint({3.7, 5, 1}));  // 0.3 m from the face, within the margin
   EXPECT_TRUE(grown.isFreeSpatialPoint({3.6, 5, 1}));
 }
@@ -64,6 +68,14 @@ TEST(SpatialWorldTest, PlanarBodiesAndSpheresBelongToTheirOwnWorlds) {
   EXPECT_FALSE(spatial.isFreePoint({1, 1}));
   EXPECT_TRUE(spatial.spatial());
   EXPECT_FALSE(planar.spatial());
+}
+
+TEST(SpatialWorldTest, ARebuiltWorldIsTheSameWorld) {
+  const World world = World::ofCuboids(Box3{0, 0, 0, 10, 10, 4}, {Box3{4, 4, 0, 6, 6, 2}}, 0.375);
+  const World copy = world.rebuilt();
+  EXPECT_TRUE(copy.spatial());
+  EXPECT_EQ(copy.obstacleMargin(), 0.375);
+  for (const double x : {3.0, 3.3, 3.6, 5.0}) EXPECT_EQ(copy.isValid(sphereAt(x, 5, 1, 0.25)), world.isValid(sphereAt(x, 5, 1, 0.25))) << x;
 }
 
 TEST(SpatialWorldTest, ConstructorRejectsEmptyBoundsAndInvertedCuboids) {

@@ -173,6 +173,11 @@ World::World(CuboidsTag, Box3 bounds, std::vector<Box3> cuboids, double obstacle
   impl_->grid = ObstacleGrid(bounds_, std::move(boxes));
 }
 
+World World::rebuilt() const {
+  if (spatial_) return ofCuboids(spatial_bounds_, cuboids_, obstacle_margin_);
+  return World(bounds_, obstacles_);
+}
+
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
@@ -191,17 +196,22 @@ bool World::isValid(const Polygon& body) const {
   return !collides;
 }
 
-bool World::isValid(const Sphere& sphere) const {
-  if (!spatial_) return false;
+bool World::insideBounds(const Sphere& sphere) const {
   const Point3& c = sphere.center;
   const double r = sphere.radius;
   const Box3& b = spatial_bounds_;
-  // Written so that NaN fails every comparison.
-  if (!(c.x - r >= b.min_x && c.x + r <= b.max_x && c.y - r >= b.min_y && c.y + r <= b.max_y && c.z - r >= b.min_z &&
-        c.z + r <= b.max_z)) {
-    return false;
-  }
-  const double reach = r + obstacle_margin_;
+  // Written so that NaN fails every comparison. Exact up to the rounding of c +- r (an ulp of the
+  // coordinates), as the planar test is exact on footprint vertices that were rounded.
+  return spatial_ && c.x - r >= b.min_x && c.x + r <= b.max_x && c.y - r >= b.min_y && c.y + r <= b.max_y &&
+         c.z - r >= b.min_z && c.z + r <= b.max_z;
+}
+
+bool World::isValid(const Sphere& sphere) const {
+  if (!insideBounds(sphere)) return false;
+  const Point3& c = sphere.center;
+  const double r = sphere.radius;
+  // Rounded up twice (the sum, then its square), so that the sphere tested is never smaller.
+  const double reach = std::nextafter(r + obstacle_margin_, std::numeric_limits<double>::infinity());
   const CgalSphere cgal_sphere({c.x, c.y, c.z}, squaredRadiusRoundedUp(reach));
   const Aabb shadow{c.x - reach, c.y - reach, c.x + reach, c.y + reach};
   return !impl_->grid.anyOf(shadow, [&](int i) {

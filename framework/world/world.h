@@ -31,6 +31,9 @@ class World {
   const std::vector<Box3>& cuboids() const { return cuboids_; }
   double obstacleMargin() const { return obstacle_margin_; }
 
+  // A new world of the same kind and geometry (World holds an index, so it is not copyable).
+  World rebuilt() const;
+
   // A footprint is valid when every body lies inside the bounds (touching the boundary is
   // allowed) and no body touches or overlaps any obstacle (a shared point is a collision).
   bool isValid(const Footprint& footprint) const;
@@ -38,6 +41,8 @@ class World {
   // A sphere inside the spatial bounds (touching allowed) that neither touches nor overlaps a
   // grown cuboid. Never valid in a planar world.
   bool isValid(const Sphere& sphere) const;
+  // The sphere inside a spatial world's bounds (touching allowed); obstacles not consulted.
+  bool insideBounds(const Sphere& sphere) const;
   // A point inside the bounds and outside every obstacle (a point on an obstacle's boundary is
   // not free): the official code's test of its random targets.
   bool isFreePoint(const Point2& p) const;

@@ -39,7 +39,7 @@ class GoalConnectedPlanner final : public Planner {
     grown.radius = std::max(grown.radius, relaxed_radius_);
     goal.ball = std::make_shared<const GoalBall>(grown);
     const Scenario relaxed{scenario.name, scenario.path, scenario.system,
-                           World(scenario.world.bounds(), scenario.world.obstacles()), scenario.start, std::move(goal)};
+                           scenario.world.rebuilt(), scenario.start, std::move(goal)};
     PlanningProblem inner_problem = problem;
     inner_problem.scenario = &relaxed;
     const System& system = *scenario.system;

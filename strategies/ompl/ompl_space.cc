@@ -14,30 +14,41 @@ namespace {
 
 constexpr double kCellsPerWorldSide = 20.0;
 
-// (x, y): the first two real values of every state, the two the world bounds.
+// The position, the components the world bounds: (x, y), the first subspace, and for a
+// spatial world z, the second.
 class PositionProjection : public ob::ProjectionEvaluator {
  public:
-  PositionProjection(const ob::StateSpace* space, const Aabb& world) : ob::ProjectionEvaluator(space) {
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, world.min_x);
-    bounds.setHigh(0, world.max_x);
-    bounds.setLow(1, world.min_y);
-    bounds.setHigh(1, world.max_y);
+  PositionProjection(const ob::StateSpace* space, const World& world)
+      : ob::ProjectionEvaluator(space), dimension_(world.spatial() ? 3 : 2) {
+    ob::RealVectorBounds bounds(dimension_);
+    bounds.setLow(0, world.bounds().min_x);
+    bounds.setHigh(0, world.bounds().max_x);
+    bounds.setLow(1, world.bounds().min_y);
+    bounds.setHigh(1, world.bounds().max_y);
+    if (world.spatial()) {
+      bounds.setLow(2, world.spatialBounds().min_z);
+      bounds.setHigh(2, world.spatialBounds().max_z);
+    }
     setBounds(bounds);
   }
 
-  unsigned int getDimension() const override { return 2; }
+  unsigned int getDimension() const override { return dimension_; }
 
   void defaultCellSizes() override {
-    cellSizes_ = {(bounds_.high[0] - bounds_.low[0]) / kCellsPerWorldSide,
-                  (bounds_.high[1] - bounds_.low[1]) / kCellsPerWorldSide};
+    cellSizes_.resize(dimension_);
+    for (unsigned int i = 0; i < dimension_; ++i) cellSizes_[i] = (bounds_.high[i] - bounds_.low[i]) / kCellsPerWorldSide;
   }
 
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
-    const double* xy = state->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0)->values;
+    const auto* compound = state->as<ob::CompoundState>();
+    const double* xy = compound->as<ob::RealVectorStateSpace::StateType>(0)->values;
     projection[0] = xy[0];
     projection[1] = xy[1];
+    if (dimension_ == 3) projection[2] = compound->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
   }
+
+ private:
+  unsigned int dimension_;
 };
 
 bool isAngle(const System& system, int index) {
@@ -75,7 +86,7 @@ ob::StateSpacePtr makeStateSpace(const System& system, const World& world) {
     component->setBounds(bounds.lower[i], bounds.upper[i]);
     space->addSubspace(component, system.distanceWeights()[i]);
   }
-  space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), box));
+  space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), world));
   space->lock();
   return space;
 }

@@ -4,6 +4,8 @@
 // Each is off by default; each test shows the option doing what it says, and the default not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "framework/scenario/scenario.h"
@@ -38,6 +40,36 @@ TEST(Sampling, FreeAtRestDrawsFreePositionsWithEveryOtherComponentZero) {
   // The default is what it says too: about a fifth of this world is (buffered) obstacle.
   EXPECT_GT(uniform_in_obstacles, 100);
   EXPECT_EQ(uniform_moving, 2000);
+}
+
+// The quadrotor's targets (get_random_point): a free 3-D position, z drawn from the world's
+// height, and velocities uniform in their bounds; uniform sampling lands in the walls.
+TEST(Sampling, FreeDrawsFreeSpatialPositionsWithUniformVelocities) {
+  const Scenario scenario = shipped("official/quadrotor_narrow");
+  const StateSampler free(*scenario.system, scenario.world, "free");
+  const StateSampler uniform(*scenario.system, scenario.world, "uniform");
+  const Box3& bounds = scenario.world.spatialBounds();
+  Rng rng(8);
+  int uniform_in_walls = 0;
+  double lowest = 1e9, highest = -1e9, fastest = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const State x = free(rng);
+    ASSERT_TRUE(scenario.world.isFreeSpatialPoint({x[0], x[1], x[2]})) << i;
+    lowest = std::min(lowest, x[2]);
+    highest = std::max(highest, x[2]);
+    for (int c = 3; c < 6; ++c) {
+      ASSERT_LE(std::abs(x[c]), 0.5) << i;
+      fastest = std::max(fastest, std::abs(x[c]));
+    }
+    const State y = uniform(rng);
+    ASSERT_TRUE(y[2] >= bounds.min_z && y[2] <= bounds.max_z) << i;
+    uniform_in_walls += scenario.world.isFreeSpatialPoint({y[0], y[1], y[2]}) ? 0 : 1;
+  }
+  EXPECT_LT(lowest, bounds.min_z + 0.5);
+  EXPECT_GT(highest, bounds.max_z - 0.5);
+  EXPECT_GT(fastest, 0.49);
+  // The two walls, with their buffers, fill about a tenth of the box.
+  EXPECT_GT(uniform_in_walls, 100);
 }
 
 // diff_drive at constant speed along x through a goal disc of radius 0.5 around (5, 0): the

@@ -234,7 +234,7 @@ class RrtStarSearch::Growth {
   // A connection's cost from `from` can be no lower than this: a motion is at least as long as
   // the straight line to its end, which lies within connect_tolerance / (x, y) weight of `to`.
   double costLowerBound(const TreeNode& from, const State& to) const {
-    const double slack = o_.connect_tolerance / run_.system.distanceWeights()[0];
+    const double slack = o_.connect_tolerance / run_.system.leastPositionWeight();
     return from.cost + std::max(0.0, run_.system.positionDistance(from.state, to) - slack);
   }
 

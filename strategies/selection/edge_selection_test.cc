@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 namespace bboe {
 namespace {
@@ -113,6 +114,17 @@ TEST(FullBoe, PropagatesEveryEdgeAndKeepsTheClosestValid) {
   EXPECT_EQ(c.tried.size(), 12u);
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->steps, 0);  // distances 7, 11, 9: position 0 is closest
+}
+
+// The authors' reverse tree: |near| / N random edges, but |near| / 5 when N <= 1 (their guard,
+// which only their quadrotor's N = 1 meets), and M itself when set.
+TEST(BestOfM, DividesByNAndByFiveWhenNIsOne) {
+  for (const auto& [n, m, expected] : {std::tuple{4, 0, 3u}, std::tuple{1, 0, 2u}, std::tuple{1, 7, 7u}}) {
+    FakeCandidates c(twelveDistances(), {});
+    Rng rng(3);
+    makeEdgeSelection("best_of_m", {{{"N", n}, {"M", m}}})->select(c, rng);
+    EXPECT_EQ(c.tried.size(), expected) << "N " << n << " M " << m;
+  }
 }
 
 TEST(RandomSingle, TriesExactlyOneEdge) {

@@ -11,7 +11,7 @@ namespace bboe {
 // Dimensions from the name lists; x and y unbounded (the world bounds them), every angle
 // component in [-pi, pi], every other state and control component unbounded until the caller
 // sets it from the model.
-SystemDescription planarDescription(std::string name, std::vector<std::string> state_names,
+SystemDescription baseDescription(std::string name, std::vector<std::string> state_names,
                                     std::vector<std::string> control_names, std::vector<int> angle_indices);
 
 }  // namespace bboe

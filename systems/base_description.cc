@@ -1,4 +1,4 @@
-#include "systems/planar_description.h"
+#include "systems/base_description.h"
 
 #include <limits>
 #include <numbers>
@@ -6,7 +6,7 @@
 
 namespace bboe {
 
-SystemDescription planarDescription(std::string name, std::vector<std::string> state_names,
+SystemDescription baseDescription(std::string name, std::vector<std::string> state_names,
                                     std::vector<std::string> control_names, std::vector<int> angle_indices) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   SystemDescription d;

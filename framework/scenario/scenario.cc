@@ -174,7 +174,7 @@ std::string invalidStateReason(const StateValidityChecker& checker, const State&
   Footprint footprint;
   checker.system().footprint(x, footprint);
   for (const Sphere& s : footprint.spheres) {
-    if (!checker.world().insideBounds(s)) return "the robot leaves the world bounds";
+    if (!checker.world().isInsideBounds(s)) return "the robot leaves the world bounds";
   }
   const Aabb& bounds = checker.world().bounds();
   for (const Polygon& body : footprint.bodies) {

@@ -196,7 +196,7 @@ bool World::isValid(const Polygon& body) const {
   return !collides;
 }
 
-bool World::insideBounds(const Sphere& sphere) const {
+bool World::isInsideBounds(const Sphere& sphere) const {
   const Point3& c = sphere.center;
   const double r = sphere.radius;
   const Box3& b = spatial_bounds_;
@@ -207,7 +207,7 @@ bool World::insideBounds(const Sphere& sphere) const {
 }
 
 bool World::isValid(const Sphere& sphere) const {
-  if (!insideBounds(sphere)) return false;
+  if (!isInsideBounds(sphere)) return false;
   const Point3& c = sphere.center;
   const double r = sphere.radius;
   // Rounded up twice (the sum, then its square), so that the sphere tested is never smaller.

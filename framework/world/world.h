@@ -42,7 +42,7 @@ class World {
   // grown cuboid. Never valid in a planar world.
   bool isValid(const Sphere& sphere) const;
   // The sphere inside a spatial world's bounds (touching allowed); obstacles not consulted.
-  bool insideBounds(const Sphere& sphere) const;
+  bool isInsideBounds(const Sphere& sphere) const;
   // A point inside the bounds and outside every obstacle (a point on an obstacle's boundary is
   // not free): the official code's test of its random targets.
   bool isFreePoint(const Point2& p) const;

@@ -11,6 +11,7 @@
 #include "framework/core/input_error.h"
 #include "framework/scenario/free_space_grid.h"
 #include "framework/scenario/random_scenario.h"
+#include "framework/scenario/scenario_test_support.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
@@ -181,11 +182,7 @@ std::string replaced(const std::string& from, const std::string& to) {
   return text.replace(at, from.size(), to);
 }
 
-struct BadInput {
-  std::string description;
-  std::string text;
-  std::string field;
-};
+using testing::BadInput;
 
 TEST(ScenarioParse, TheValidBaseParses) {
   const Scenario s = parseScenario(kValid, "valid.yaml", systemRegistry());
@@ -290,17 +287,7 @@ TEST(ScenarioParse, EveryBadInputNamesTheFileAndField) {
        replaced("{type: box, center: [5, 5], size: [1, 1]}", "{type: circle, center: [5, 5], radius: 1e300}"),
        "environment.obstacles[0].radius"},
   };
-  for (const BadInput& c : cases) {
-    SCOPED_TRACE(c.description);
-    try {
-      parseScenario(c.text, "bad.yaml", systemRegistry());
-      ADD_FAILURE() << "no InputError";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "bad.yaml");
-      EXPECT_EQ(e.field(), c.field);
-      EXPECT_NE(std::string(e.what()).find("bad.yaml: " + c.field), std::string::npos) << e.what();
-    }
-  }
+  testing::expectEachNamesItsFileAndField(cases);
 }
 
 TEST(ScenarioParse, StateOutsideTheSystemsBoundsIsRefused) {

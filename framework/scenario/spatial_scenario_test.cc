@@ -7,6 +7,7 @@
 
 #include "framework/core/input_error.h"
 #include "framework/scenario/scenario.h"
+#include "framework/scenario/scenario_test_support.h"
 #include "systems/system_registry.h"
 
 namespace bboe {
@@ -62,12 +63,7 @@ TEST(SpatialScenario, ItRoundTripsThroughYaml) {
 }
 
 TEST(SpatialScenario, EveryBadInputNamesTheFileAndField) {
-  struct BadInput {
-    std::string description;
-    std::string text;
-    std::string field;
-  };
-  const std::vector<BadInput> cases = {
+  const std::vector<testing::BadInput> cases = {
       {"planar bounds for a spatial robot", replaced("min: [0, 0, 0]\n  max: [10, 10, 4]", "min: [0, 0]\n  max: [10, 10]"), "environment.min"},
       {"a planar obstacle in a 3-D world", replaced("{type: cuboid, min: [4, 4, 0], max: [6, 6, 2]}", "{type: box, center: [5, 5], size: [1, 1]}"),
        "environment.obstacles[0].type"},
@@ -83,16 +79,7 @@ TEST(SpatialScenario, EveryBadInputNamesTheFileAndField) {
                                                  "type: diff_drive\n    start: [1, 1, 0]\n    goal: [9, 9, 0]"),
        "environment.min"},
   };
-  for (const BadInput& c : cases) {
-    SCOPED_TRACE(c.description);
-    try {
-      parseScenario(c.text, "bad.yaml", systemRegistry());
-      ADD_FAILURE() << "no InputError";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "bad.yaml");
-      EXPECT_EQ(e.field(), c.field);
-    }
-  }
+  testing::expectEachNamesItsFileAndField(cases);
 }
 
 }  // namespace

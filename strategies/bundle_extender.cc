@@ -120,7 +120,7 @@ class BundleExtender final : public Extender {
     std::vector<std::uint32_t>* tried = options_.skip_tried && node_index >= 0 ? &triedFrom(direction, node_index) : nullptr;
     {
       PhaseTimer t(stats.phases.selection_s);
-      query_.beginRanking(node, target, options_.theta, edge_direction, ws_, tried);
+      query_.beginRanking(node, target, options_.theta, edge_direction, ws_, tried, nearOf(node, node_index, direction));
     }
     tried_now_.clear();
     auto try_edge = [&](std::uint32_t edge) {
@@ -180,6 +180,23 @@ class BundleExtender final : public Extender {
     return Expansion{motion.state, u, motion.steps, length};
   }
 
+  // A tree node's beta_near, queried from the bundle's index on its first expansion and kept
+  // (as the official code keeps edge_bundle_indices). Kept with the state it was queried for and
+  // queried again for another, so a search that reuses an index never gets a stale set. Null
+  // for a state outside the trees and for pose-only systems, whose beta_near is the whole bundle.
+  const std::vector<std::uint32_t>* nearOf(const State& node, int node_index, TreeDirection direction) {
+    if (node_index < 0 || bundle_.nonPoseDim() == 0) return nullptr;
+    auto& lists = near_[direction == TreeDirection::kForward ? 0 : 1];
+    if (lists.size() <= static_cast<std::size_t>(node_index)) lists.resize(static_cast<std::size_t>(node_index) + 1);
+    KnownNear& known = lists[static_cast<std::size_t>(node_index)];
+    if (!known.queried || known.state != node) {
+      const EdgeDirection edge_direction = direction == TreeDirection::kForward ? EdgeDirection::kForward : EdgeDirection::kBackward;
+      query_.nearEdges(node, options_.theta, edge_direction, ws_);
+      known = {true, node, ws_.near};
+    }
+    return &known.near;
+  }
+
   // The edges tried from one node (skip_tried), ascending: a short list per node, where a
   // mask over the bundle would cost |bundle| / 8 bytes per node.
   std::vector<std::uint32_t>& triedFrom(TreeDirection direction, int node) {
@@ -194,6 +211,12 @@ class BundleExtender final : public Extender {
   BundleExtenderOptions options_;
   RankTables tables_;
   std::vector<std::vector<std::uint32_t>> tried_[2];
+  struct KnownNear {
+    bool queried = false;
+    State state;
+    std::vector<std::uint32_t> near;
+  };
+  std::vector<KnownNear> near_[2];  // per tree, per node index (nearOf)
   std::vector<std::uint32_t> tried_now_;
   const System& system_;
   const EdgeBundle& bundle_;

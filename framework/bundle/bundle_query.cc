@@ -51,14 +51,19 @@ RankedEdges& BundleQuery::rankNearEdges(const State& x, const State& target, dou
 }
 
 void BundleQuery::beginRanking(const State& x, const State& target, double theta, EdgeDirection direction,
-                               BundleQueryWorkspace& ws, const std::vector<std::uint32_t>* excluded) const {
+                               BundleQueryWorkspace& ws, const std::vector<std::uint32_t>* excluded,
+                               const std::vector<std::uint32_t>* known_near) const {
   ws.direction = direction;
   ws.local_target = system_->inverseTransform(target, system_->poseOf(x));
   for (int c : system_->angleIndices()) ws.local_target[c] = wrapAngle(ws.local_target[c]);
   ws.every_edge = bundle_->nonPoseDim() == 0;
   ws.excluded = excluded && !excluded->empty() ? excluded : nullptr;
   if (!ws.every_edge) {
-    nearEdges(x, theta, direction, ws);
+    if (known_near) {
+      ws.near = *known_near;
+    } else {
+      nearEdges(x, theta, direction, ws);
+    }
     if (ws.excluded) {
       const auto kept = std::set_difference(ws.near.begin(), ws.near.end(), ws.excluded->begin(), ws.excluded->end(), ws.near.begin());
       ws.near.erase(kept, ws.near.end());

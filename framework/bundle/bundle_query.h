@@ -58,9 +58,12 @@ class BundleQuery {
   // index when it has one (exactly the rank 0 of rankNearEdges), and any further rank from
   // one pass over beta_near plus a selection.
   // `excluded` (ascending edge indices, may be null) leaves edges out of beta_near; it must
-  // stay unchanged until the ranking is done.
+  // stay unchanged until the ranking is done. `known_near` (may be null) is x's beta_near from an
+  // earlier nearEdges with the same theta and direction: a tree node's never changes, so its
+  // extender keeps it instead of querying the index again.
   void beginRanking(const State& x, const State& target, double theta, EdgeDirection direction, BundleQueryWorkspace& ws,
-                    const std::vector<std::uint32_t>* excluded = nullptr) const;
+                    const std::vector<std::uint32_t>* excluded = nullptr,
+                    const std::vector<std::uint32_t>* known_near = nullptr) const;
   std::size_t candidateCount(const BundleQueryWorkspace& ws) const {
     return ws.every_edge ? bundle_->size() - (ws.excluded ? ws.excluded->size() : 0) : ws.near.size();
   }

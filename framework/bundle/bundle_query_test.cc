@@ -167,6 +167,29 @@ TEST_P(BundleQueryTest, LazyRanksEqualABruteForceSortWithTheSameComparator) {
   }
 }
 
+// A known beta_near (the extenders keep each tree node's) ranks exactly as a fresh query does,
+// with and without excluded edges.
+TEST_P(BundleQueryTest, AKnownNearSetRanksAsTheIndexQueryDoes) {
+  SplitMix64 rng(31);
+  BundleQueryWorkspace fresh, known;
+  for (int trial = 0; trial < 30; ++trial) {
+    const State x = randomState(*system_, rng);
+    const State target = randomState(*system_, rng);
+    for (EdgeDirection direction : {EdgeDirection::kForward, EdgeDirection::kBackward}) {
+      query_.nearEdges(x, 0.2, direction, known);
+      const std::vector<std::uint32_t> near = known.near;
+      std::vector<std::uint32_t> excluded;
+      if (trial % 2 == 1 && !near.empty()) excluded.push_back(near[near.size() / 2]);
+      query_.beginRanking(x, target, 0.2, direction, fresh, &excluded);
+      query_.beginRanking(x, target, 0.2, direction, known, &excluded, &near);
+      ASSERT_EQ(query_.candidateCount(known), query_.candidateCount(fresh)) << "trial " << trial;
+      for (std::size_t k = 0; k < query_.candidateCount(fresh); ++k) {
+        ASSERT_EQ(query_.rank(k, known), query_.rank(k, fresh)) << "trial " << trial << " rank " << k;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Systems, BundleQueryTest, ::testing::ValuesIn(testing::builtinSystemNames()));
 
 TEST(BundleQueryDiffDrive, EveryEdgeIsNearEveryState) {

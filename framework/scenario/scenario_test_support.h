@@ -18,6 +18,14 @@ struct BadInput {
   std::string field;
 };
 
+// `text` with its first `from` replaced by `to`; fails the test when `from` is missing.
+inline std::string replacedIn(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.replace(at, from.size(), to);
+}
+
 // Each text is refused with one InputError naming "bad.yaml" and the case's field.
 inline void expectEachNamesItsFileAndField(const std::vector<BadInput>& cases) {
   for (const BadInput& c : cases) {

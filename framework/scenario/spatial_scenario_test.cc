@@ -26,12 +26,7 @@ robots:
     goal: [9, 9, 1, 0, 0, 0]
 )";
 
-std::string replaced(const std::string& from, const std::string& to) {
-  std::string text = kValid;
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
+std::string replaced(const std::string& from, const std::string& to) { return testing::replacedIn(kValid, from, to); }
 
 TEST(SpatialScenario, TheOfficialQuadrotorWorldIsItsEightCuboidsWithTheirBuffers) {
   const Scenario s = loadScenario(kQuadrotorWorld, systemRegistry());

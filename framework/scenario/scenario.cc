@@ -50,6 +50,13 @@ double readBuffer(const YamlField& environment, const std::string& key) {
   return withinWorldRange(*field, value);
 }
 
+// Refuses, at `max_field`, corners that do not rise on every axis.
+void requireMaxAboveMin(const YamlField& max_field, const std::vector<double>& min, const std::vector<double>& max) {
+  for (std::size_t axis = 0; axis < min.size(); ++axis) {
+    if (!(min[axis] < max[axis])) max_field.fail("must exceed min on every axis");
+  }
+}
+
 struct Corners {
   std::vector<double> min;
   std::vector<double> max;
@@ -59,9 +66,7 @@ struct Corners {
 // walls: the bounds shrink by it on every axis.
 Corners readCorners(const YamlField& environment, std::size_t axes) {
   Corners c{coordinates(environment["min"], axes), coordinates(environment["max"], axes)};
-  for (std::size_t axis = 0; axis < axes; ++axis) {
-    if (!(c.min[axis] < c.max[axis])) environment["max"].fail("must exceed min on every axis");
-  }
+  requireMaxAboveMin(environment["max"], c.min, c.max);
   const double buffer = readBuffer(environment, "boundary_buffer");
   for (std::size_t axis = 0; axis < axes; ++axis) {
     if (!(c.min[axis] + buffer < c.max[axis] - buffer)) {
@@ -140,7 +145,7 @@ World readSpatialWorld(const YamlField& environment) {
       if (type.text() != "cuboid") type.fail(fmt::format("a 3-D environment holds cuboids only, got \"{}\"", type.text()));
       const std::vector<double> lo = coordinates(obstacle["min"], 3);
       const std::vector<double> hi = coordinates(obstacle["max"], 3);
-      if (!(lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2])) obstacle["max"].fail("must exceed min on all three axes");
+      requireMaxAboveMin(obstacle["max"], lo, hi);
       cuboids.push_back({lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
     }
   }

@@ -14,6 +14,7 @@ constexpr std::uint64_t kSampleEvery = 16;
 std::optional<Expansion> integrate(const StateValidityChecker& checker, ValidityWorkspace& ws, const State& x,
                                    const Control& u, int steps, double h, PlannerStatistics& stats, bool timed) {
   Expansion motion{x, u, steps, 0.0};
+  SweptMotion sweep(checker, x, u, steps * h, ws);
   for (int s = 0; s < steps; ++s) {
     State next;
     {
@@ -25,7 +26,7 @@ std::optional<Expansion> integrate(const StateValidityChecker& checker, Validity
     std::optional<PhaseTimer> t;
     if (timed) t.emplace(stats.phases.collision_s);
     ++stats.collision_checks;
-    if (!checker.isValid(next, ws)) return std::nullopt;
+    if (!sweep.stepTo(next)) return std::nullopt;
     motion.new_state = next;
   }
   return motion;

@@ -12,7 +12,7 @@ namespace bboe {
 
 // Integrates u from x for `steps` RK4 steps of length h (negative: backward in time), timing
 // integration and checks into `stats`. Returns the end state and the (x, y) length, or nullopt
-// at the first invalid step. x itself is not checked: it is already a tree node.
+// at the first invalid step or sweep. x itself is not checked: it is already a tree node.
 std::optional<Expansion> integrateChecked(const StateValidityChecker& checker, ValidityWorkspace& ws, const State& x,
                                           const Control& u, int steps, double h, PlannerStatistics& stats);
 

@@ -32,6 +32,21 @@ void CarWithTrailer::derivative(const State& x, const Control& u, State& x_dot) 
   x_dot[3] = v / p_.hitch_length * std::sin(x[2] - x[3]);
 }
 
+double CarWithTrailer::sweepDeviation(const State& /*x*/, const Control& u, double /*duration*/) const {
+  const double v = std::abs(u[0]);
+  const double car_yaw_rate = v * std::abs(std::tan(u[1])) / p_.wheelbase;
+  const double car = rigidBodyDeviation(v * car_yaw_rate, car_yaw_rate, 0.0, p_.car.halfDiagonal());
+  // The trailer turns about the hitch at (x, y), whose acceleration is the car's centripetal
+  // v * car_yaw_rate: yaw1' = v/d sin(yaw0 - yaw1), so |yaw1'| <= v/d and
+  // |yaw1''| <= v/d (|yaw0'| + |yaw1'|).
+  const double trailer_yaw_rate = v / p_.hitch_length;
+  const double trailer_yaw_acceleration = trailer_yaw_rate * (car_yaw_rate + trailer_yaw_rate);
+  const double trailer_reach = std::hypot(p_.hitch_length + 0.5 * p_.trailer.length, 0.5 * p_.trailer.width);
+  const double trailer =
+      rigidBodyDeviation(v * car_yaw_rate, trailer_yaw_rate, trailer_yaw_acceleration, trailer_reach);
+  return std::max(car, trailer);
+}
+
 void CarWithTrailer::nonPoseCoordinates(const State& x, double* out) const { out[0] = angleDifference(x[2], x[3]); }
 
 void CarWithTrailer::footprint(const State& x, Footprint& out, double inflation) const {

@@ -21,6 +21,7 @@ class CarWithTrailer final : public System {
   CarWithTrailer(SystemDescription description, CarWithTrailerParameters parameters);
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // The hitch angle yaw0 - yaw1 (wrapped) does not change under a pose transform.
   int nonPoseDim() const override { return 1; }
   void nonPoseCoordinates(const State& x, double* out) const override;

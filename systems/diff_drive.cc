@@ -24,6 +24,11 @@ void DiffDrive::derivative(const State& x, const Control& u, State& x_dot) const
   x_dot[2] = u[1];
 }
 
+double DiffDrive::sweepDeviation(const State& /*x*/, const Control& u, double /*duration*/) const {
+  // (v, w) constant: the centre's acceleration is the centripetal v w.
+  return rigidBodyDeviation(std::abs(u[0] * u[1]), std::abs(u[1]), 0.0, turningReach());
+}
+
 namespace {
 
 // Rounds a piece's step count up only when it is not already whole (float noise).

@@ -11,6 +11,7 @@ class DiffDrive final : public SingleBodySystem {
   using SingleBodySystem::SingleBodySystem;
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // Every state component is part of the pose.
   int nonPoseDim() const override { return 0; }
   void nonPoseCoordinates(const State& /*x*/, double* /*out*/) const override {}

@@ -1,5 +1,6 @@
 #include "systems/official_car_with_trailer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string_view>
@@ -25,6 +26,18 @@ void OfficialCarWithTrailer::derivative(const State& x, const Control& u, State&
   x_dot[3] = u[0];
   x_dot[4] = u[1];
   x_dot[5] = v * std::sin(x[2] - x[5]);
+}
+
+double OfficialCarWithTrailer::sweepDeviation(const State& x, const Control& u, double duration) const {
+  // Speed and steering change linearly in time until they saturate: their largest magnitudes are
+  // at the motion's ends, and |sin steer| <= min(1, |steer|).
+  const double v = std::max(std::abs(x[3]), std::abs(x[3] + u[0] * duration));
+  const double sin_steer = std::min(1.0, std::max(std::abs(x[4]), std::abs(x[4] + u[1] * duration)));
+  const double yaw_rate = v * sin_steer;
+  // The centre moves at v cos(steer): its rate of change is at most |a| + v |steer_rate|.
+  const double speed_rate = std::abs(u[0]) + v * std::abs(u[1]);
+  const double yaw_acceleration = std::abs(u[0]) * sin_steer + v * std::abs(u[1]);
+  return rigidBodyDeviation(speed_rate + v * yaw_rate, yaw_rate, yaw_acceleration, turningReach());
 }
 
 void OfficialCarWithTrailer::nonPoseCoordinates(const State& x, double* out) const {

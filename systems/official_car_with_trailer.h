@@ -21,6 +21,7 @@ class OfficialCarWithTrailer final : public SingleBodySystem {
 
   // Wheelbase and hitch length are 1, as in the official equations.
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // (v, steer, wrap(yaw - yaw1)), scaled: invariant under a pose transform.
   int nonPoseDim() const override { return 3; }
   void nonPoseCoordinates(const State& x, double* out) const override;

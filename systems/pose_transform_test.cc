@@ -116,6 +116,7 @@ class WorldFrameVelocity final : public System {
   }
   void footprint(const State&, Footprint& out, double) const override { out = Footprint{}; }
   double boundingRadius() const override { return 0.1; }
+  double sweepDeviation(const State&, const Control&, double) const override { return 0.0; }  // no footprint
 
  protected:
   void rotateNonPose(State& x, double yaw) const override {

@@ -1,5 +1,7 @@
 #include "systems/quadrotor_6d.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string_view>
 #include <utility>
@@ -17,6 +19,11 @@ void Quadrotor6D::derivative(const State& x, const Control& u, State& x_dot) con
   x_dot.resize(6);
   x_dot.head<3>() = x.segment<3>(3);
   x_dot.tail<3>() = u.head<3>();
+}
+
+double Quadrotor6D::sweepDeviation(const State& /*x*/, const Control& u, double /*duration*/) const {
+  // The sphere only translates, accelerating by |u| at most (less on a saturated axis).
+  return rigidBodyDeviation(u.head<3>().norm(), 0.0, 0.0, 0.0);
 }
 
 void Quadrotor6D::nonPoseCoordinates(const State& x, double* out) const {

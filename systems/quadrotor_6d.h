@@ -16,6 +16,7 @@ class Quadrotor6D final : public System {
       : System(std::move(description)), radius_(radius), near_scale_(near_scale) {}
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // The velocity, scaled: a translation leaves it unchanged.
   int nonPoseDim() const override { return 3; }
   void nonPoseCoordinates(const State& x, double* out) const override;

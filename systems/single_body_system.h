@@ -45,6 +45,10 @@ class SingleBodySystem : public System {
   }
 
  protected:
+  // How far the body reaches from (x, y) where it turns with yaw: the box's corners; a disc's
+  // polygon keeps its orientation, so nothing of it turns.
+  double turningReach() const { return body_.shape == PlanarBody::Shape::kBox ? body_.box.halfDiagonal() : 0.0; }
+
   void hashExtraParameters(std::uint64_t& hash) const override {
     if (body_.shape == PlanarBody::Shape::kBox) {
       hashDouble(hash, body_.box.length);

@@ -43,6 +43,24 @@ State System::stepBy(const State& x, const Control& u, double h) const {
   return d_.saturated_indices.empty() ? next : saturated(next);
 }
 
+namespace {
+
+// Far above RK4's local error per step for these models (rates of order 1 per second, dt = 0.1 s:
+// below 1e-7 m) and the rounding of grown footprint vertices.
+constexpr double kEndSlack = 1e-5;
+
+}  // namespace
+
+double System::rigidBodyDeviation(double reference_acceleration, double yaw_rate, double yaw_acceleration,
+                                  double reach) const {
+  const double h2 = d_.dt * d_.dt;
+  // An Euler model (dynobench's types) defines its states only; between two of them every
+  // component moves linearly in time, as OMPL interpolates states and as its steps move them.
+  // The reference point then runs on its chord, and only the turning bends a body point's path.
+  if (d_.integrator == Integrator::kEuler) return h2 / 8.0 * yaw_rate * yaw_rate * reach + kEndSlack;
+  return h2 / 8.0 * (reference_acceleration + (yaw_acceleration + yaw_rate * yaw_rate) * reach) + kEndSlack;
+}
+
 State System::saturated(State x) const {
   for (int i : d_.saturated_indices) x[i] = std::clamp(x[i], d_.state_bounds.lower[i], d_.state_bounds.upper[i]);
   return x;

@@ -129,6 +129,15 @@ class System {
   // Radius of the smallest disc centred on (x, y) holding every body, for broad phases.
   virtual double boundingRadius() const = 0;
 
+  // How far the footprint may stray from straight lines between two integration steps: for
+  // every dt step of the motion that applies u for |duration| seconds from x (duration < 0:
+  // the motion that ends at x), every footprint point stays, at every instant of the step,
+  // within this distance of the segment joining its positions at the step's two integrated
+  // ends. The motion between two steps is the exact flow under u for an RK4 model, the linear
+  // interpolation of the two states for an Euler one. The continuous collision check grows both ends' bodies by it and tests their convex
+  // hull, so it must never be short; loose only costs clearance.
+  virtual double sweepDeviation(const State& x, const Control& u, double duration) const = 0;
+
   // True when every component is finite and within bounds (x and y are checked by the world)
   // and the system's own constraints (satisfiesStateConstraints) hold.
   bool stateInBounds(const State& x) const;
@@ -169,6 +178,16 @@ class System {
   // Constraints that couple components, beyond the per-component bounds (e.g. a hitch angle
   // limit). Called by stateInBounds on a finite, in-bounds state.
   virtual bool satisfiesStateConstraints(const State& /*x*/) const { return true; }
+
+  // sweepDeviation of a rigid body whose reference point accelerates by at most
+  // `reference_acceleration` while the body turns at most at `yaw_rate` with at most
+  // `yaw_acceleration`, every body point within `reach` of the reference point: dt^2/8 bounds a
+  // point's distance from its chord by sup |p''| (the linear interpolation error), and
+  // |p''| <= reference_acceleration + (yaw_acceleration + yaw_rate^2) reach. Between two steps
+  // of an Euler model the state moves linearly (see system.cc), so only yaw_rate^2 reach counts.
+  // A slack covers RK4's local error and the rounding of grown vertices.
+  double rigidBodyDeviation(double reference_acceleration, double yaw_rate, double yaw_acceleration,
+                            double reach) const;
 
   // A rectangle of the given length (along yaw) and width, centred at (cx, cy), grown by inflation.
   static Polygon orientedBox(double cx, double cy, double yaw, double length, double width, double inflation);

@@ -1,5 +1,6 @@
 #include "systems/treaded_vehicle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string_view>
@@ -22,6 +23,18 @@ void TreadedVehicle::derivative(const State& x, const Control& u, State& x_dot) 
   x_dot[2] = (x[4] - x[3]) / track_width_;
   x_dot[3] = u[0];
   x_dot[4] = u[1];
+}
+
+double TreadedVehicle::sweepDeviation(const State& x, const Control& u, double duration) const {
+  // Each tread speed changes linearly in time until it saturates, so its largest magnitude is at
+  // one of the motion's ends.
+  const double left = std::max(std::abs(x[3]), std::abs(x[3] + u[0] * duration));
+  const double right = std::max(std::abs(x[4]), std::abs(x[4] + u[1] * duration));
+  const double forward = 0.5 * (left + right);
+  const double yaw_rate = (left + right) / track_width_;
+  const double forward_rate = 0.5 * (std::abs(u[0]) + std::abs(u[1]));
+  const double yaw_acceleration = (std::abs(u[0]) + std::abs(u[1])) / track_width_;
+  return rigidBodyDeviation(forward_rate + forward * yaw_rate, yaw_rate, yaw_acceleration, turningReach());
 }
 
 void TreadedVehicle::nonPoseCoordinates(const State& x, double* out) const {

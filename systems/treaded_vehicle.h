@@ -18,6 +18,7 @@ class TreadedVehicle final : public SingleBodySystem {
       : SingleBodySystem(std::move(description), body), track_width_(track_width), near_scales_(near_scales) {}
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // The tread speeds, scaled: invariant under a pose transform.
   int nonPoseDim() const override { return 2; }
   void nonPoseCoordinates(const State& x, double* out) const override;

@@ -1,5 +1,6 @@
 #include "systems/unicycle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string_view>
@@ -22,6 +23,13 @@ void Unicycle::derivative(const State& x, const Control& u, State& x_dot) const 
   x_dot[2] = x[4];
   x_dot[3] = u[0];
   x_dot[4] = u[1];
+}
+
+double Unicycle::sweepDeviation(const State& x, const Control& u, double duration) const {
+  // v and w change linearly in time, so their largest magnitudes are at the motion's ends.
+  const double v = std::max(std::abs(x[3]), std::abs(x[3] + u[0] * duration));
+  const double w = std::max(std::abs(x[4]), std::abs(x[4] + u[1] * duration));
+  return rigidBodyDeviation(std::abs(u[0]) + v * w, w, std::abs(u[1]), turningReach());
 }
 
 void Unicycle::nonPoseCoordinates(const State& x, double* out) const {

@@ -11,6 +11,7 @@ class Unicycle final : public SingleBodySystem {
   using SingleBodySystem::SingleBodySystem;
 
   void derivative(const State& x, const Control& u, State& x_dot) const override;
+  double sweepDeviation(const State& x, const Control& u, double duration) const override;
   // The velocities (v, w) do not change under a pose transform.
   int nonPoseDim() const override { return 2; }
   void nonPoseCoordinates(const State& x, double* out) const override;

@@ -55,6 +55,15 @@ if(BBOE_BUILD_TESTS)
                        TIMEOUT 600 LABELS end_to_end ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
 
+# Those inputs are also clear between their steps, under an independent 20-sub-step re-check
+# that shares no code with the planners, and `bboe validate` refuses solutions that are not
+# (issue 27).
+if(BBOE_BUILD_TESTS)
+  add_test(NAME Certification.StoredSolutionsAreClearBetweenSteps
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/experiments/certification/substep_recheck_test.py $<TARGET_FILE:bboe>)
+  set_tests_properties(Certification.StoredSolutionsAreClearBetweenSteps PROPERTIES TIMEOUT 600 LABELS end_to_end)
+endif()
+
 # The layer order (README, "Layout"): no include, target link or needed symbol points up it.
 if(BBOE_BUILD_TESTS)
   add_test(NAME Layers.NothingPointsUpTheOrder

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "framework/bundle/bundle_identity_check.h"
 #include "framework/bundle/edge_placement.h"
@@ -41,10 +42,11 @@ EdgeMotion EdgePropagator::propagate(std::size_t edge, const State& x, ValidityW
   return motion;
 }
 
-int EdgePropagator::checkPlaced(std::size_t edge, const Pose& pose, ValidityWorkspace& ws) const {
+int EdgePropagator::checkPlaced(std::size_t edge, const State& start, const Pose& pose, ValidityWorkspace& ws) const {
   const int steps = bundle_->steps(edge);
+  SweptMotion motion(inflated_, start, bundle_->control(edge), steps * system_->dt(), ws);
   for (int k = 0; k < steps; ++k) {
-    if (!inflated_.isValid(placedTrajectoryState(*system_, *bundle_, edge, k, pose), ws)) return k;
+    if (!motion.stepTo(placedTrajectoryState(*system_, *bundle_, edge, k, pose))) return k;
   }
   return steps;
 }
@@ -53,7 +55,7 @@ EdgeMotion EdgePropagator::extend(std::size_t edge, const State& x, ValidityWork
   if (bundle_->nonPoseDim() > 0) return propagate(edge, x, ws);
   EdgeMotion motion;
   motion.steps = bundle_->steps(edge);
-  motion.valid_steps = checkPlaced(edge, system_->poseOf(x), ws);
+  motion.valid_steps = checkPlaced(edge, x, system_->poseOf(x), ws);
   // A partial placed motion ends on a float-rounded state, which must never become a tree state.
   if (motion.success()) motion.state = placedEnd(*system_, *bundle_, edge, x);
   return motion;
@@ -64,7 +66,7 @@ EdgeMotion EdgePropagator::extendBackward(std::size_t edge, const State& g, Vali
   motion.steps = bundle_->steps(edge);
   motion.state = placedStartBackward(*system_, *bundle_, edge, g);
   if (!exact_.isValid(motion.state, ws)) return motion;
-  motion.valid_steps = checkPlaced(edge, backwardStartPose(*system_, *bundle_, edge, g), ws);
+  motion.valid_steps = checkPlaced(edge, motion.state, backwardStartPose(*system_, *bundle_, edge, g), ws);
   return motion;
 }
 
@@ -73,10 +75,11 @@ EdgeMotion EdgePropagator::integrateBackward(std::size_t edge, const State& g, V
   motion.steps = bundle_->steps(edge);
   const Control u = bundle_->control(edge);
   motion.state = g;
+  SweptMotion sweep(exact_, g, u, -motion.steps * system_->dt(), ws);
   for (; motion.valid_steps < motion.steps; ++motion.valid_steps) {
-    const State previous = system_->stepBy(motion.state, u, -system_->dt());
-    if (!exact_.isValid(previous, ws)) break;
-    motion.state = previous;
+    State previous = system_->stepBy(motion.state, u, -system_->dt());
+    if (!sweep.stepTo(previous)) break;
+    motion.state = std::move(previous);
   }
   return motion;
 }

@@ -38,8 +38,9 @@ class EdgePropagator {
 
   // Integrates `edge`'s control from x in double, stopping at the first invalid step.
   EdgeMotion propagate(std::size_t edge, const State& x, ValidityWorkspace& ws) const;
-  // The placed float trajectory checked with the inflated checker; returns the valid steps.
-  int checkPlaced(std::size_t edge, const Pose& pose, ValidityWorkspace& ws) const;
+  // The placed float trajectory checked with the inflated checker, swept from `start` (the
+  // exact state the edge leaves, at `pose`); returns the valid steps.
+  int checkPlaced(std::size_t edge, const State& start, const Pose& pose, ValidityWorkspace& ws) const;
 
   // Forward extension from a tree state: the placed check when the system has no non-pose
   // coordinates (the placed edge is the motion), exact propagation otherwise.
@@ -48,7 +49,7 @@ class EdgePropagator {
   // trajectory with the inflated checker. `state` is the placed start.
   EdgeMotion extendBackward(std::size_t edge, const State& g, ValidityWorkspace& ws) const;
   // Backward extension by integration: the edge's control integrated backward in time from g
-  // in double, every state checked exactly, stopping at the first invalid one. `state` is the
+  // in double, every step's sweep checked exactly, stopping at the first invalid one. `state` is the
   // start reached (the official code's reverse tree).
   EdgeMotion integrateBackward(std::size_t edge, const State& g, ValidityWorkspace& ws) const;
 

@@ -80,16 +80,22 @@ TEST_P(EdgePropagatorTest, FloatCheckIsNeverMorePermissiveThanReintegration) {
     const State x = matchingState(i, pose);
     if (!propagator.exactChecker().isValid(x, ws_)) continue;
     ++placements;
-    const int float_steps = propagator.checkPlaced(i, pose, ws_);
+    const int float_steps = propagator.checkPlaced(i, x, pose, ws_);
     const EdgeMotion exact = propagator.propagate(i, x, ws_);
     ASSERT_LE(float_steps, exact.valid_steps) << "edge " << i;
     agreements += float_steps == exact.valid_steps;
     if (!exact.success()) {
-      // The report names the first invalid step: the state before it is valid, it is not.
+      // The report names the first invalid step: the state before it is valid, the sweep into
+      // the next one is not.
+      const Control u = bundle_.control(i);
+      SweptMotion replay(propagator.exactChecker(), x, u, exact.steps * system_->dt(), ws_);
       State reintegrated = x;
-      for (int k = 0; k < exact.valid_steps; ++k) reintegrated = system_->step(reintegrated, bundle_.control(i));
+      for (int k = 0; k < exact.valid_steps; ++k) {
+        reintegrated = system_->step(reintegrated, u);
+        ASSERT_TRUE(replay.stepTo(reintegrated));
+      }
       EXPECT_EQ(exact.state, reintegrated);
-      EXPECT_FALSE(propagator.exactChecker().isValid(system_->step(reintegrated, bundle_.control(i)), ws_));
+      EXPECT_FALSE(replay.stepTo(system_->step(reintegrated, u)));
     }
   }
   // The margin is a few micrometres: it should almost never change the verdict. (The official
@@ -113,7 +119,7 @@ TEST(EdgePropagatorDiffDrive, ExtendUsesThePlacedEdgeAndItsExactEnd) {
     const State x = system->transform(State::Zero(3), randomPose(rng));
     if (!propagator.exactChecker().isValid(x, ws)) continue;
     const EdgeMotion motion = propagator.extend(i, x, ws);
-    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, system->poseOf(x), ws));
+    EXPECT_EQ(motion.valid_steps, propagator.checkPlaced(i, x, system->poseOf(x), ws));
     if (!motion.success()) continue;
     ++successes;
     EXPECT_EQ(motion.state, placedEnd(*system, bundle, i, x));

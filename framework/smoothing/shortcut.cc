@@ -54,8 +54,9 @@ class SteppedPath {
     std::vector<State> states(states_.begin(), states_.begin() + static_cast<long>(i) + 1);
     states.reserve(controls.size() + 1);
     for (std::size_t k = i; k < controls.size(); ++k) {
-      states.push_back(system.step(states.back(), controls[k]));
-      if (!checker.isValid(states.back(), ws)) return false;
+      State next = system.step(states.back(), controls[k]);
+      if (!checker.isValidStep(states.back(), controls[k], next, ws)) return false;
+      states.push_back(std::move(next));
     }
     if (!scenario.goal.contains(states.back())) return false;
     std::vector<double> length = prefixLengths(system, states);
@@ -79,13 +80,14 @@ class SteppedPath {
   std::vector<double> length_;  // length_[k]: the (x, y) length up to state k
 };
 
-// The replacement's own states, each checked.
+// The replacement's own steps, each sweep checked.
 bool replacementValid(const StateValidityChecker& checker, const State& from, const std::vector<Control>& controls,
                       ValidityWorkspace& ws) {
   State x = from;
   for (const Control& u : controls) {
-    x = checker.system().step(x, u);
-    if (!checker.isValid(x, ws)) return false;
+    State next = checker.system().step(x, u);
+    if (!checker.isValidStep(x, u, next, ws)) return false;
+    x = std::move(next);
   }
   return true;
 }

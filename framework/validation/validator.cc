@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace bboe {
 
@@ -132,7 +133,9 @@ class SolutionChecker {
   }
 
   // Integrates from the previous recorded end, so one bad segment is reported as itself and
-  // does not shift every segment after it.
+  // does not shift every segment after it. Every step's state is checked, then the footprint
+  // swept from the state before it: the convex hull of the two, grown by the system's bound on
+  // how far the motion strays from straight lines between them.
   std::optional<Failure> reintegrateSegment(int index) {
     const Segment& s = solution_.segments[static_cast<std::size_t>(index)];
     State x = index == 0 ? solution_.start : solution_.segments[static_cast<std::size_t>(index) - 1].end;
@@ -140,12 +143,20 @@ class SolutionChecker {
       if (auto f = checkState(x, index, 0)) return f;
     }
     const int steps = *stepCount(s.duration);
+    const double growth = system_.sweepDeviation(x, s.control, steps * system_.dt());
+    system_.footprint(x, swept_from_, growth);
     for (int k = 1; k <= steps; ++k) {
       State next = system_.step(x, s.control);
       cost_ += system_.positionDistance(x, next);
       ++steps_;
+      if (auto f = checkState(next, index, k)) return f;
+      system_.footprint(next, swept_to_, growth);
+      if (!world_.isValidSweep(swept_from_, swept_to_)) {
+        return Failure{index, k, fmt::format("collision between steps {} and {} ({} to {}, swept footprint grown by {:.3g})",
+                                             k - 1, k, formatVector(x), formatVector(next), growth)};
+      }
+      std::swap(swept_from_, swept_to_);
       x = std::move(next);
-      if (auto f = checkState(x, index, k)) return f;
     }
     const double gap = stateDifference(system_, s.end, x);
     if (!(gap <= kEndStateTolerance)) {
@@ -184,6 +195,8 @@ class SolutionChecker {
   const System& system_;
   const World& world_;
   Footprint footprint_;
+  Footprint swept_from_;
+  Footprint swept_to_;
   double cost_ = 0.0;
   int steps_ = 0;
 };
@@ -198,8 +211,8 @@ ValidationReport validateSolution(const Scenario& scenario, const Solution& solu
   report.steps = checker.steps();
   if (!failure) {
     report.valid = true;
-    report.verdict = fmt::format("valid: {} segments, {} steps, cost {:.2f}", solution.segments.size(), report.steps,
-                                 report.recomputed_cost);
+    report.verdict = fmt::format("valid: {} segments, {} steps, cost {:.2f}, swept between steps",
+                                 solution.segments.size(), report.steps, report.recomputed_cost);
     return report;
   }
   report.failed_segment = failure->segment;

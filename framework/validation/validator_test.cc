@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "systems/system_registry.h"
@@ -93,7 +94,7 @@ TEST_F(ValidatorTest, AcceptsAHandBuiltSolution) {
   EXPECT_EQ(report.steps, 130);
   // 5 m straight plus a 1.5 m arc; per-step chords fall short of the arc by far less than 1e-3.
   EXPECT_NEAR(report.recomputed_cost, 6.5, 1e-3);
-  EXPECT_EQ(report.verdict, "valid: 2 segments, 130 steps, cost 6.50");
+  EXPECT_EQ(report.verdict, "valid: 2 segments, 130 steps, cost 6.50, swept between steps");
 }
 
 TEST_F(ValidatorTest, ComparesEndAnglesWrapped) {
@@ -215,6 +216,58 @@ TEST_F(ValidatorTest, ReportsAnUnsolvedSolutionAsInvalid) {
   Solution s = validSolution();
   s.solved = false;
   expectInvalid(validate(s), -1, "not solved");
+}
+
+
+// diff_drive's 0.5 x 0.25 m box turns in place at (5, 5), 0.05 rad in one 0.1 s step. Its front
+// left corner runs on an arc of radius 0.28 m that bulges 8.7e-5 m beyond the chord between its
+// two positions. A sliver of obstacle whose tip sits 2e-5 m inside the arc's midpoint is outside
+// both boxes, so a check of the states alone (the validator before the sweep) passes the step,
+// yet the body passes through the tip halfway.
+TEST(ValidatorCornerClip, RefusesACornerThatClipsAnObstacleBetweenTwoCheckedSteps) {
+  constexpr const char* kTurnInPlace = R"(
+name: corner_clip
+environment:
+  min: [0, 0]
+  max: [10, 10]
+  obstacles: []
+robots:
+  - type: diff_drive
+    start: [5, 5, 0]
+    goal: [5, 5, 0]
+goal_tolerance:
+  position: 0.5
+)";
+  Scenario scenario = parseScenario(kTurnInPlace, "corner_clip.yaml", systemRegistry());
+  const System& system = *scenario.system;
+  const double radius = std::hypot(0.25, 0.125);
+  const double mid = std::atan2(0.125, 0.25) + 0.025;
+  const Point2 across{-std::sin(mid), std::cos(mid)};
+  auto at = [&](double r, double side) {
+    return Point2{5.0 + r * std::cos(mid) + side * across.x, 5.0 + r * std::sin(mid) + side * across.y};
+  };
+  const Polygon sliver{{at(radius - 2e-5, 0.0), at(radius + 0.05, -0.002), at(radius + 0.05, 0.002)}};
+  scenario.world = World(scenario.world.bounds(), {sliver});
+
+  const Solution solution = SolutionBuilder(scenario).then(control(0.0, 0.5), 1).build();
+  Footprint footprint;
+  for (const State& x : {solution.start, solution.segments[0].end}) {
+    system.footprint(x, footprint);
+    EXPECT_TRUE(scenario.world.isValid(footprint)) << "both checked states are clear";
+  }
+  system.footprint(system.stepBy(solution.start, control(0.0, 0.5), 0.5 * system.dt()), footprint);
+  EXPECT_FALSE(scenario.world.isValid(footprint)) << "halfway through the step the body is in the sliver";
+
+  const ValidationReport report = validateSolution(scenario, solution);
+  EXPECT_FALSE(report.valid);
+  EXPECT_EQ(report.failed_segment, 0);
+  EXPECT_EQ(report.failed_step, 1);
+  EXPECT_NE(report.verdict.find("segment 0 step 1: collision between steps 0 and 1"), std::string::npos) << report.verdict;
+
+  // Moved 1e-3 m further out, the sliver is clear of the whole sweep and the step passes.
+  const Polygon clear{{at(radius + 1e-3, 0.0), at(radius + 0.05, -0.002), at(radius + 0.05, 0.002)}};
+  scenario.world = World(scenario.world.bounds(), {clear});
+  EXPECT_TRUE(validateSolution(scenario, solution).valid);
 }
 
 }  // namespace

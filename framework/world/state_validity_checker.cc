@@ -1,5 +1,8 @@
 #include "framework/world/state_validity_checker.h"
 
+#include <cmath>
+#include <utility>
+
 namespace bboe {
 
 bool StateValidityChecker::isValid(const State& x, ValidityWorkspace& ws) const {
@@ -8,16 +11,40 @@ bool StateValidityChecker::isValid(const State& x, ValidityWorkspace& ws) const 
   return world_->isValid(ws.footprint);
 }
 
+bool StateValidityChecker::isValidStep(const State& from, const Control& u, const State& to,
+                                       ValidityWorkspace& ws) const {
+  return SweptMotion(*this, from, u, system_->dt(), ws).stepTo(to);
+}
+
 int StateValidityChecker::propagate(const State& x, const Control& u, int steps, State& end,
                                     ValidityWorkspace& ws) const {
   end = x;
   if (!isValid(x, ws)) return 0;
+  SweptMotion motion(*this, x, u, steps * system_->dt(), ws);
   for (int k = 0; k < steps; ++k) {
-    const State next = system_->step(end, u);
-    if (!isValid(next, ws)) return k;
-    end = next;
+    State next = system_->step(end, u);
+    if (!motion.stepTo(next)) return k;
+    end = std::move(next);
   }
   return steps;
+}
+
+SweptMotion::SweptMotion(const StateValidityChecker& checker, const State& start, const Control& u, double duration,
+                         ValidityWorkspace& ws)
+    : checker_(checker),
+      ws_(ws),
+      growth_(checker.inflation() + checker.system().sweepDeviation(start, u, duration)) {
+  checker.system().footprint(start, ws_.previous, growth_);
+}
+
+bool SweptMotion::stepTo(const State& next) {
+  const System& system = checker_.system();
+  // NaN growth (a NaN control or state) must refuse, not grow nothing.
+  if (!(growth_ >= 0.0) || !system.stateInBounds(next)) return false;
+  system.footprint(next, ws_.footprint, growth_);
+  if (!checker_.world().isValidSweep(ws_.previous, ws_.footprint)) return false;
+  std::swap(ws_.previous, ws_.footprint);
+  return true;
 }
 
 }  // namespace bboe

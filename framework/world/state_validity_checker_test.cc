@@ -33,6 +33,8 @@ class SlidingSquare final : public System {
     out.bodies[0] = orientedBox(x[0], x[1], x[2], kSide, kSide, inflation);
   }
   double boundingRadius() const override { return kSide / std::numbers::sqrt2; }
+  // It translates at a constant velocity: each step's motion is its chord.
+  double sweepDeviation(const State&, const Control&, double) const override { return rigidBodyDeviation(0.0, 0.0, 0.0, 0.0); }
 
  protected:
   void hashExtraParameters(std::uint64_t& /*hash*/) const override {}
@@ -72,15 +74,44 @@ TEST(StateValidityCheckerTest, StateValidityCombinesStateBoundsAndTheWorld) {
   EXPECT_FALSE(checker.isValid(State{{0.0, std::nan(""), 0.0}}, ws));           // not finite
 }
 
-TEST(StateValidityCheckerTest, AWallThinnerThanOneStepIsSteppedOver) {
+TEST(StateValidityCheckerTest, AWallThinnerThanOneStepIsNotSteppedOver) {
   const SlidingSquare system;
-  // Between the squares after steps 5 ([0.49, 0.51]) and 6 ([0.59, 0.61]).
+  // Between the squares after steps 5 ([0.49, 0.51]) and 6 ([0.59, 0.61]): both states are
+  // clear, the sweep between them is not.
   const World world(kBounds, {box(0.53, -1.0, 0.57, 1.0)});
+  const StateValidityChecker checker(system, world);
+  ValidityWorkspace ws;
+  EXPECT_TRUE(checker.isValid(State{{0.5, 0.0, 0.0}}, ws));
+  EXPECT_TRUE(checker.isValid(State{{0.6, 0.0, 0.0}}, ws));
+  State end;
+  EXPECT_EQ(checker.propagate(kOrigin, kForward, 10, end, ws), 5);
+  EXPECT_NEAR(end[0], 0.5, 1e-12);
+  EXPECT_FALSE(checker.isValidStep(end, kForward, system.step(end, kForward), ws));
+}
+
+TEST(StateValidityCheckerTest, ASweepPastAnObstacleCornerWithClearanceIsValid) {
+  const SlidingSquare system;
+  // The square slides along y = 0; the obstacle's corner at (0.55, 0.02) is 1 cm clear of it.
+  const World world(kBounds, {box(0.53, 0.02, 0.57, 1.0)});
   const StateValidityChecker checker(system, world);
   ValidityWorkspace ws;
   State end;
   EXPECT_EQ(checker.propagate(kOrigin, kForward, 10, end, ws), 10);
-  EXPECT_NEAR(end[0], 1.0, 1e-12);
+}
+
+TEST(StateValidityCheckerTest, ADiagonalSweepClipsACornerThatNeitherStateTouches) {
+  const SlidingSquare system;
+  // Moving (+0.1, +0.1) per step from (0.45, 0.45) to (0.55, 0.55): the corner (0.51, 0.49) of
+  // this box lies between the two squares, off both, but on the swept band.
+  const World world(kBounds, {box(0.51, 0.3, 0.7, 0.49)});
+  const StateValidityChecker checker(system, world);
+  ValidityWorkspace ws;
+  const State from{{0.45, 0.45, 0.0}};
+  const Control diagonal{{1.0, 1.0}};
+  const State to = system.step(from, diagonal);
+  EXPECT_TRUE(checker.isValid(from, ws));
+  EXPECT_TRUE(checker.isValid(to, ws));
+  EXPECT_FALSE(checker.isValidStep(from, diagonal, to, ws));
 }
 
 TEST(StateValidityCheckerTest, AWallThickerThanOneStepStopsTheMotionAtTheLastValidStep) {

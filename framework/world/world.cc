@@ -5,6 +5,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/Intersections_3/Iso_cuboid_3_Sphere_3.h>
 
 #include <algorithm>
@@ -194,6 +195,79 @@ bool World::isValid(const Polygon& body) const {
   const bool collides = impl_->grid.anyOf(
       body_box, [&](int i) { return touchesOrOverlaps(body, body_box, impl_->shapes[static_cast<std::size_t>(i)]); });
   return !collides;
+}
+
+namespace {
+
+// A capsule of half-length at most this share of its radius is covered by spheres of radius
+// r + ell / (2k) at k evenly spaced centres, which overstates it by at most 5 % of r.
+constexpr double kCapsuleOverstatement = 0.05;
+constexpr int kMaxCapsuleSpheres = 64;
+
+Aabb unionBox(const Aabb& a, const Aabb& b) {
+  return {std::min(a.min_x, b.min_x), std::min(a.min_y, b.min_y), std::max(a.max_x, b.max_x), std::max(a.max_y, b.max_y)};
+}
+
+// Per-thread scratch: a planning thread tests thousands of hulls per second.
+struct HullScratch {
+  std::vector<CgalPoint> points;
+  std::vector<CgalPoint> hull;
+  Polygon polygon;
+};
+
+// The convex hull of two convex bodies, counter-clockwise; only orientation predicates are
+// used, so the hull's vertices are exactly some of the input vertices.
+const Polygon& convexHull(const Polygon& a, const Polygon& b, HullScratch& scratch) {
+  scratch.points.clear();
+  for (const Point2& p : a.vertices) scratch.points.push_back(toCgal(p));
+  for (const Point2& p : b.vertices) scratch.points.push_back(toCgal(p));
+  scratch.hull.clear();
+  CGAL::convex_hull_2(scratch.points.begin(), scratch.points.end(), std::back_inserter(scratch.hull), Kernel());
+  scratch.polygon.vertices.clear();
+  for (const CgalPoint& p : scratch.hull) scratch.polygon.vertices.push_back({p.x(), p.y()});
+  return scratch.polygon;
+}
+
+}  // namespace
+
+bool World::isValidSweep(const Footprint& from, const Footprint& to) const {
+  if (from.bodies.size() != to.bodies.size() || from.spheres.size() != to.spheres.size()) return false;
+  thread_local HullScratch scratch;
+  for (std::size_t i = 0; i < from.bodies.size(); ++i) {
+    const Polygon& a = from.bodies[i];
+    const Polygon& b = to.bodies[i];
+    if (spatial_ || !insideBounds(a, bounds_) || !insideBounds(b, bounds_)) return false;
+    // The hull lies inside the union's box, so no candidate obstacle there settles the step
+    // without building it (the common case away from obstacles).
+    const Aabb box = unionBox(a.boundingBox(), b.boundingBox());
+    bool built = false;
+    const bool collides = impl_->grid.anyOf(box, [&](int k) {
+      if (!built) {
+        convexHull(a, b, scratch);
+        built = true;
+      }
+      return touchesOrOverlaps(scratch.polygon, box, impl_->shapes[static_cast<std::size_t>(k)]);
+    });
+    if (collides) return false;
+  }
+  for (std::size_t i = 0; i < from.spheres.size(); ++i) {
+    const Sphere& a = from.spheres[i];
+    const Sphere& b = to.spheres[i];
+    const Point3 d{b.center.x - a.center.x, b.center.y - a.center.y, b.center.z - a.center.z};
+    const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    const double radius = std::max(a.radius, b.radius);
+    const int count = std::clamp(static_cast<int>(std::ceil(length / (2.0 * kCapsuleOverstatement * radius))), 1,
+                                 kMaxCapsuleSpheres);
+    // Every capsule point is within the radius of a segment point, which is within
+    // length / (2 count) of a centre; rounded up so that the cover never shrinks.
+    const double cover = std::nextafter(radius + length / (2.0 * count) + 1e-12, std::numeric_limits<double>::infinity());
+    for (int k = 0; k < count; ++k) {
+      const double t = (k + 0.5) / count;
+      const Sphere s{{a.center.x + t * d.x, a.center.y + t * d.y, a.center.z + t * d.z}, cover};
+      if (!isValid(s)) return false;
+    }
+  }
+  return true;
 }
 
 bool World::isInsideBounds(const Sphere& sphere) const {

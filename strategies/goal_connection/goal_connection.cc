@@ -1,5 +1,7 @@
 #include "strategies/goal_connection/goal_connection.h"
 
+#include <utility>
+
 #include "framework/steering/optimized_steer.h"
 #include "framework/world/state_validity_checker.h"
 
@@ -10,16 +12,17 @@ std::optional<std::vector<Control>> connectToGoal(const Scenario& scenario, cons
   const System& system = *scenario.system;
   const OptimizedSteer steer =
       optimizeSteer(system, from, scenario.goal.goal, {options.steps, options.max_iterations, options.max_seconds});
-  // The optimum is only a proposal: re-integrated and checked step by step here, and the whole
+  // The optimum is only a proposal: re-integrated and its sweeps checked step by step here, and the whole
   // solution is validated again by its caller's user.
   const StateValidityChecker checker(system, scenario.world);
   ValidityWorkspace workspace;
   std::vector<Control> controls;
   State x = from;
   for (const Control& u : steer.controls) {
-    x = system.step(x, u);
+    State next = system.step(x, u);
     controls.push_back(u);
-    if (!checker.isValid(x, workspace)) return std::nullopt;
+    if (!checker.isValidStep(x, u, next, workspace)) return std::nullopt;
+    x = std::move(next);
     if (scenario.goal.contains(x)) return controls;
   }
   return std::nullopt;

@@ -19,13 +19,20 @@ namespace {
 
 class SystemPropagator : public oc::StatePropagator {
  public:
-  SystemPropagator(const oc::SpaceInformationPtr& si, const System& system, std::shared_ptr<OmplCounters> counters)
-      : oc::StatePropagator(si), system_(system), counters_(std::move(counters)) {}
+  SystemPropagator(const oc::SpaceInformationPtr& si, const Scenario& scenario, std::shared_ptr<OmplCounters> counters)
+      : oc::StatePropagator(si),
+        system_(*scenario.system),
+        checker_(*scenario.system, scenario.world),
+        counters_(std::move(counters)) {}
 
   bool canPropagateBackward() const override { return false; }
 
   // OMPL asks for one propagation step at a time (duration = dt); longer durations are
   // applied as whole steps, so OMPL's states are exactly System::step's.
+  //
+  // OMPL's control planners check the state after each propagation, never the motion into it,
+  // so the sweep is checked here: a step whose sweep collides yields a NaN state, which the
+  // validity checker refuses, and OMPL stops the motion before it as for any invalid state.
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
     PhaseTimer timer(counters_->phases.propagation_s);
@@ -33,13 +40,22 @@ class SystemPropagator : public oc::StatePropagator {
     const Control u = fromOmpl(*si_->getControlSpace(), control);
     State x = fromOmpl(space, state);
     const long steps = std::lround(duration / system_.dt());
-    for (long k = 0; k < steps; ++k) x = system_.step(x, u);
+    SweptMotion sweep(checker_, x, u, static_cast<double>(steps) * system_.dt(), workspace_);
+    for (long k = 0; k < steps; ++k) {
+      x = system_.step(x, u);
+      if (!sweep.stepTo(x)) {
+        x.setConstant(std::numeric_limits<double>::quiet_NaN());
+        break;
+      }
+    }
     counters_->integration_steps += steps;
     toOmpl(space, x, result);
   }
 
  private:
   const System& system_;
+  bboe::StateValidityChecker checker_;  // qualified: OMPL's base class has the same name
+  mutable ValidityWorkspace workspace_;  // OMPL propagates from the planning thread only
   std::shared_ptr<OmplCounters> counters_;
 };
 
@@ -137,7 +153,7 @@ OmplProblem makeOmplProblem(const Scenario& scenario) {
   });
 
   problem.si = std::make_shared<oc::SpaceInformation>(space, controls);
-  problem.si->setStatePropagator(std::make_shared<SystemPropagator>(problem.si, system, problem.counters));
+  problem.si->setStatePropagator(std::make_shared<SystemPropagator>(problem.si, scenario, problem.counters));
   problem.si->setStateValidityChecker(
       std::make_shared<ScenarioValidityChecker>(problem.si, scenario, problem.counters));
   problem.si->setPropagationStepSize(system.dt());

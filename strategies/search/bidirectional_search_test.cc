@@ -119,7 +119,9 @@ TEST(BidirectionalSearch, LargeHeuristicRadiiStillSolve) {
 // Solutions of main at 0ffc566 (before the ranking, timer and queue changes), `bboe plan
 // experiments/scenarios/medium.yaml --planner P --seed S --max-iterations 1500`: what the
 // planners compute must not have moved. The bidirectional planners run with the queue they had
-// then (queue_key=g_d_h, queue_update=radius).
+// then (queue_key=g_d_h, queue_update=radius). Re-pinned once, when the continuous check
+// (issue 27) began to refuse motions whose sweep collides between two clear steps: the same
+// command at that commit.
 struct Golden {
   const char* planner;
   std::uint64_t seed;
@@ -142,13 +144,13 @@ const std::vector<std::pair<std::string, std::string>> kLandedQueue = {{"queue_k
 
 TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
   const Golden golden[] = {
-      {"gbrrt", 1, false, 0.0, 30040, 315248},
-      {"gbrrt", 2, false, 0.0, 30060, 315257},
-      {"rrt", 1, true, 34.31006045098983, 6000, 63630},
-      {"rrt", 2, true, 35.069466114427684, 8840, 95116},
-      {"rrt_star", 2, true, 33.96497602082401, 28880, 319890},
-      {"bboe", 1, true, 32.452104057721115, 3756, 27612},
-      {"bboe", 2, false, 0.0, 6380, 47334},
+      {"gbrrt", 1, false, 0.0, 30060, 312985},
+      {"gbrrt", 2, false, 0.0, 30070, 317149},
+      {"rrt", 1, true, 32.49572719739878, 7310, 78103},
+      {"rrt", 2, true, 35.069466114427684, 8840, 95073},
+      {"rrt_star", 2, true, 33.96497602082401, 28880, 320333},
+      {"bboe", 1, false, 0.0, 6278, 48685},
+      {"bboe", 2, true, 33.477845469068356, 5277, 37115},
   };
   for (const Golden& g : golden) {
     const bool bidirectional = std::string(g.planner) == "gbrrt" || std::string(g.planner) == "bboe";
@@ -158,13 +160,13 @@ TEST(BidirectionalSearch, ResultsAreBitIdenticalToTheLandedMain) {
 
 // The same pin at today's defaults (queue_key=d_h, queue_update=nearest), `bboe plan
 // experiments/scenarios/medium.yaml --planner P --seed S --max-iterations 1500` at the commit
-// that made them the defaults.
+// that made them the defaults, re-pinned with the continuous check.
 TEST(BidirectionalSearch, ResultsAtTheAuthorsQueueAreBitIdenticalToTheirPin) {
   const Golden golden[] = {
-      {"gbrrt", 1, true, 36.807939235931116, 19760, 209975},
-      {"gbrrt", 2, true, 40.83795851795551, 12070, 125533},
-      {"bboe", 1, true, 49.92788153418969, 3246, 23613},
-      {"bboe", 2, true, 51.24905785694636, 7621, 49603},
+      {"gbrrt", 1, true, 36.807939235931116, 19760, 209827},
+      {"gbrrt", 2, true, 40.83795851795551, 12070, 125044},
+      {"bboe", 1, true, 34.75542687815767, 2084, 14693},
+      {"bboe", 2, true, 47.34277094037439, 7195, 47470},
   };
   for (const Golden& g : golden) {
     expectPinned(g, {});

@@ -151,7 +151,7 @@ MergeReport mergeShards(const std::string& dir) {
       merged.execute("INSERT INTO main.plannerConfigs (name, settings) SELECT name, settings FROM s.plannerConfigs ORDER BY id");
       merged.execute("INSERT OR IGNORE INTO main.bboe_sweep (key, value) SELECT key, value FROM s.bboe_sweep WHERE key <> 'shard'");
     }
-    merged.execute(fmt::format("INSERT OR IGNORE INTO main.runs ({}) SELECT {} FROM s.runs r ORDER BY r.id", names, selected));
+    merged.execute(fmt::format("INSERT OR IGNORE INTO main.runs ({}) SELECT {} FROM s.runs r ORDER BY r.run_key", names, selected));
     merged.execute("INSERT OR IGNORE INTO main.progress (runid, time, best_cost) SELECT m.id, p.time, p.best_cost FROM s.progress p "
                    "JOIN s.runs r ON p.runid = r.id JOIN main.runs m ON m.run_key = r.run_key");
     for (SqliteStatement times = merged.prepare("SELECT name, totaltime FROM s.experiments"); times.step();) {

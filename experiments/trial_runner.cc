@@ -1,6 +1,7 @@
 #include "experiments/trial_runner.h"
 
 #include <chrono>
+#include <limits>
 #include <exception>
 
 #include "experiments/child_process_trial.h"
@@ -44,6 +45,9 @@ TrialOutcome runTrial(const Scenario& scenario, const PlannerConfig& config, con
   // Outside the planning clock: smoothing is post-processing, timed by its own report.
   if (outcome.solved && manifest.smooth) {
     SmoothingOptions options = *manifest.smooth;
+    // An iteration-bound sweep must give the same results on any machine, so its shortcuts stop
+    // on their attempt counts only, never on the clock.
+    if (manifest.max_iterations) options.shortcuts.time_budget_s = std::numeric_limits<double>::infinity();
     options.shortcuts.seed = spec.seed;
     try {
       outcome.smoothing = smoothSolution(scenario, outcome.solution, options).report;

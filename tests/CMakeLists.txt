@@ -37,6 +37,20 @@ if(BBOE_BUILD_TESTS)
                        ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
 endif()
 
+# No result of an iteration-bound sweep depends on the machine's load or clock (issue 27): the
+# same sweep quiet, beside busy processes on every core, and under a clock ten times fast
+# (faketime); then the SLURM test above beside the same load.
+if(BBOE_BUILD_TESTS)
+  add_test(NAME Load.IterationBoundSweepsIgnoreLoadAndClock
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/load/clock_independence_test.py $<TARGET_FILE:bboe>)
+  add_test(NAME Load.ShardedSweepsMergeToTheLocalResultsUnderLoad
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/load/clock_independence_test.py $<TARGET_FILE:bboe>
+                   --slurm ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Load.IterationBoundSweepsIgnoreLoadAndClock Load.ShardedSweepsMergeToTheLocalResultsUnderLoad
+                       PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS end_to_end SKIP_RETURN_CODE 77
+                       ENVIRONMENT "BBOE_CACHE_DIR=${PROJECT_BINARY_DIR}/bundle-cache")
+endif()
+
 # The documentation as a test: every shell block of README.md, docs/, experiments/README.md and
 # paper/ runs in order on what the commands before it wrote (tests/docs/documented_commands_test.py).
 # The pages name build/release, so only that build runs them.

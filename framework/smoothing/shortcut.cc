@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -26,6 +27,8 @@ constexpr double kMinGain = 1e-6;
 constexpr std::size_t kMaxOptimizedStretch = 40;
 constexpr double kOptimizedTimeShare = 0.6;
 constexpr int kOptimizedIterations = 30;
+// Ceres's time limit for an unbounded budget: its iteration count alone ends a solve.
+constexpr double kNoSolverTimeLimit = 1e9;
 constexpr double kJoinTolerance = 1e-3;
 
 // The path as per-step controls and the states they pass through, with its length so far.
@@ -95,7 +98,7 @@ bool replacementValid(const StateValidityChecker& checker, const State& from, co
 }  // namespace
 
 void ShortcutOptions::check(const std::string& source) const {
-  if (!std::isfinite(time_budget_s) || time_budget_s <= 0.0) {
+  if (!(time_budget_s > 0.0)) {  // infinity allowed: attempts alone end the search
     throw InputError(source, "shortcut_time", fmt::format("expected a positive number of seconds, got {}", time_budget_s));
   }
   if (max_attempts < 0) throw InputError(source, "shortcut_attempts", "expected a non-negative count");
@@ -138,7 +141,7 @@ ShortcutResult shortcutSolution(const Scenario& scenario, const Solution& input,
       steer = system.exactSteer(from, to);
     } else {
       const int steps = std::max(1, static_cast<int>(std::lround(kOptimizedTimeShare * static_cast<double>(j - i))));
-      OptimizedSteer optimized = optimizeSteer(system, from, to, {steps, kOptimizedIterations, options.time_budget_s});
+      OptimizedSteer optimized = optimizeSteer(system, from, to, {steps, kOptimizedIterations, std::min(options.time_budget_s, kNoSolverTimeLimit)});
       if (optimized.error <= kJoinTolerance) steer = std::move(optimized.controls);
     }
     if (!steer || !replacementValid(checker, from, *steer, ws)) continue;

@@ -17,7 +17,8 @@ namespace bboe {
 struct ShortcutOptions {
   std::uint64_t seed = 1;
   // A hard stop. Within it the result depends on the seed only; when it stops the attempts
-  // early, the report says so (and the result then depends on the machine's speed).
+  // early, the report says so (and the result then depends on the machine's speed). Infinite:
+  // the attempt counts alone end the search (iteration-bound sweeps set it so).
   double time_budget_s = 0.05;
   int max_attempts = 1000;          // with an exact steer (20-30 us each on hard and very_hard)
   // With an optimised steer (about 10 ms each on the shipped unicycle and car scenes, so that

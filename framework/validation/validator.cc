@@ -144,18 +144,21 @@ class SolutionChecker {
     }
     const int steps = *stepCount(s.duration);
     const double growth = system_.sweepDeviation(x, s.control, steps * system_.dt());
-    system_.footprint(x, swept_from_, growth);
+    system_.footprint(x, swept_from_.footprint, growth);
+    bool from_inside = world_.boundSweepEnd(swept_from_);
     for (int k = 1; k <= steps; ++k) {
       State next = system_.step(x, s.control);
       cost_ += system_.positionDistance(x, next);
       ++steps_;
       if (auto f = checkState(next, index, k)) return f;
-      system_.footprint(next, swept_to_, growth);
-      if (!world_.isValidSweep(swept_from_, swept_to_)) {
+      system_.footprint(next, swept_to_.footprint, growth);
+      const bool to_inside = world_.boundSweepEnd(swept_to_);
+      if (!(growth >= 0.0) || !from_inside || !to_inside || !world_.isValidSweep(swept_from_, swept_to_)) {
         return Failure{index, k, fmt::format("collision between steps {} and {} ({} to {}, swept footprint grown by {:.3g})",
                                              k - 1, k, formatVector(x), formatVector(next), growth)};
       }
       std::swap(swept_from_, swept_to_);
+      from_inside = to_inside;
       x = std::move(next);
     }
     const double gap = stateDifference(system_, s.end, x);
@@ -195,8 +198,8 @@ class SolutionChecker {
   const System& system_;
   const World& world_;
   Footprint footprint_;
-  Footprint swept_from_;
-  Footprint swept_to_;
+  World::SweepEnd swept_from_;
+  World::SweepEnd swept_to_;
   double cost_ = 0.0;
   int steps_ = 0;
 };

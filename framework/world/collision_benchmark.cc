@@ -1,5 +1,6 @@
-// Cost of one footprint check (place the footprint, then World::isValid) per built-in system,
-// in the shipped hard scenario, at random states (fixed seed).
+// Cost of one footprint check (place the footprint, then World::isValid) and of one swept step
+// (SweptMotion::stepTo: state bounds, placement and World::isValidSweep) per built-in system, in
+// the shipped hard scenario, at random states (fixed seed).
 //   cmake --build <build> --target collision_benchmark && <build>/framework/world/collision_benchmark
 
 #include <benchmark/benchmark.h>
@@ -76,12 +77,38 @@ void BM_WorldQuery(benchmark::State& state, const std::string& system_name) {
   }
 }
 
+// One step of a motion at a mid-range control from each random state: the sweep between it and
+// the state one step later, as every planner checks it.
+void BM_SweptStep(benchmark::State& state, const std::string& system_name) {
+  const std::shared_ptr<const System> system = systemRegistry().makeDefault(system_name);
+  const World world = benchmarkWorld();
+  const StateValidityChecker checker(*system, world);
+  const std::vector<State> starts = randomStates(*system);
+  const Control u = 0.5 * system->controlBounds().upper;
+  std::vector<State> ends;
+  for (const State& x : starts) ends.push_back(system->step(x, u));
+  ValidityWorkspace ws;
+  std::size_t k = 0;
+  std::int64_t valid = 0;
+  for (auto _ : state) {
+    SweptMotion motion(checker, starts[k], u, system->dt(), ws);
+    const bool ok = motion.stepTo(ends[k]);
+    benchmark::DoNotOptimize(ok);
+    valid += ok ? 1 : 0;
+    k = (k + 1) % starts.size();
+  }
+  state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+
 BENCHMARK_CAPTURE(BM_FootprintCheck, diff_drive, std::string("diff_drive"));
 BENCHMARK_CAPTURE(BM_FootprintCheck, unicycle, std::string("unicycle"));
 BENCHMARK_CAPTURE(BM_FootprintCheck, car_with_trailer, std::string("car_with_trailer"));
 BENCHMARK_CAPTURE(BM_WorldQuery, diff_drive, std::string("diff_drive"));
 BENCHMARK_CAPTURE(BM_WorldQuery, unicycle, std::string("unicycle"));
 BENCHMARK_CAPTURE(BM_WorldQuery, car_with_trailer, std::string("car_with_trailer"));
+BENCHMARK_CAPTURE(BM_SweptStep, diff_drive, std::string("diff_drive"));
+BENCHMARK_CAPTURE(BM_SweptStep, unicycle, std::string("unicycle"));
+BENCHMARK_CAPTURE(BM_SweptStep, car_with_trailer, std::string("car_with_trailer"));
 
 }  // namespace
 }  // namespace bboe

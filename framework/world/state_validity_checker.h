@@ -18,7 +18,8 @@ namespace bboe {
 // Per-thread scratch memory for validity checks.
 struct ValidityWorkspace {
   Footprint footprint;
-  Footprint previous;  // a SweptMotion's last state
+  World::SweepEnd previous;  // a SweptMotion's last state
+  World::SweepEnd next;
 };
 
 class StateValidityChecker {
@@ -69,6 +70,7 @@ class SweptMotion {
   const StateValidityChecker& checker_;
   ValidityWorkspace& ws_;
   double growth_;
+  bool start_inside_;
 };
 
 }  // namespace bboe

@@ -5,12 +5,12 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
-#include <CGAL/convex_hull_2.h>
 #include <CGAL/Intersections_3/Iso_cuboid_3_Sphere_3.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "framework/core/input_error.h"
@@ -41,8 +41,25 @@ bool insideBounds(const Point2& p, const Aabb& bounds) {
   return p.x >= bounds.min_x && p.x <= bounds.max_x && p.y >= bounds.min_y && p.y <= bounds.max_y;
 }
 
-bool insideBounds(const Polygon& body, const Aabb& bounds) {
-  return std::all_of(body.vertices.begin(), body.vertices.end(), [&](const Point2& p) { return insideBounds(p, bounds); });
+// The body's box when every vertex is inside the bounds (the hot path of every step's check:
+// one pass of min and max, then the box against the bounds); nullopt otherwise, or for a NaN
+// vertex, which min and max would skip.
+std::optional<Aabb> boxInsideBounds(const Polygon& body, const Aabb& bounds) {
+  if (body.vertices.empty()) return std::nullopt;
+  const Point2& first = body.vertices.front();
+  Aabb box{first.x, first.y, first.x, first.y};
+  bool nan = false;
+  for (const Point2& p : body.vertices) {
+    nan |= std::isnan(p.x) | std::isnan(p.y);
+    box.min_x = p.x < box.min_x ? p.x : box.min_x;
+    box.min_y = p.y < box.min_y ? p.y : box.min_y;
+    box.max_x = p.x > box.max_x ? p.x : box.max_x;
+    box.max_y = p.y > box.max_y ? p.y : box.max_y;
+  }
+  const bool inside = box.min_x >= bounds.min_x && box.max_x <= bounds.max_x && box.min_y >= bounds.min_y &&
+                      box.max_y <= bounds.max_y;
+  if (nan || !inside) return std::nullopt;
+  return box;
 }
 
 // Closed containment in a convex polygon of either orientation: p is outside exactly when it is
@@ -190,8 +207,9 @@ bool World::isValid(const Footprint& footprint) const {
 
 bool World::isValid(const Polygon& body) const {
   if (spatial_) return false;
-  if (!insideBounds(body, bounds_)) return false;
-  const Aabb body_box = body.boundingBox();
+  const std::optional<Aabb> inside = boxInsideBounds(body, bounds_);
+  if (!inside) return false;
+  const Aabb& body_box = *inside;
   const bool collides = impl_->grid.anyOf(
       body_box, [&](int i) { return touchesOrOverlaps(body, body_box, impl_->shapes[static_cast<std::size_t>(i)]); });
   return !collides;
@@ -208,51 +226,75 @@ Aabb unionBox(const Aabb& a, const Aabb& b) {
   return {std::min(a.min_x, b.min_x), std::min(a.min_y, b.min_y), std::max(a.max_x, b.max_x), std::max(a.max_y, b.max_y)};
 }
 
-// Per-thread scratch: a planning thread tests thousands of hulls per second.
-struct HullScratch {
-  std::vector<CgalPoint> points;
-  std::vector<CgalPoint> hull;
-  Polygon polygon;
-};
+bool lexicographicallyLess(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
-// The convex hull of two convex bodies, counter-clockwise; only orientation predicates are
-// used, so the hull's vertices are exactly some of the input vertices.
-const Polygon& convexHull(const Polygon& a, const Polygon& b, HullScratch& scratch) {
-  scratch.points.clear();
-  for (const Point2& p : a.vertices) scratch.points.push_back(toCgal(p));
-  for (const Point2& p : b.vertices) scratch.points.push_back(toCgal(p));
-  scratch.hull.clear();
-  CGAL::convex_hull_2(scratch.points.begin(), scratch.points.end(), std::back_inserter(scratch.hull), Kernel());
-  scratch.polygon.vertices.clear();
-  for (const CgalPoint& p : scratch.hull) scratch.polygon.vertices.push_back({p.x(), p.y()});
-  return scratch.polygon;
+// In doubles, not CGAL's filtered predicate, which costs more than the rest of a step's check:
+// a nearly collinear vertex that rounding drops lies within ~1e-13 m of the hull's edge, far
+// inside the 1e-5 m slack every sweep is grown by (System::rigidBodyDeviation).
+bool leftTurn(const Point2& a, const Point2& b, const Point2& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;
+}
+
+// The convex hull of two convex bodies, counter-clockwise, written into `hull`: Andrew's
+// monotone chain, so the hull's vertices are input vertices. Not CGAL::convex_hull_2: it
+// allocates on every call, and planners build a hull for every step near an obstacle; these
+// buffers keep their capacity per thread.
+void convexHull(const Polygon& a, const Polygon& b, Polygon& hull) {
+  thread_local std::vector<Point2> points;
+  thread_local std::vector<Point2> chain;
+  points.assign(a.vertices.begin(), a.vertices.end());
+  points.insert(points.end(), b.vertices.begin(), b.vertices.end());
+  std::sort(points.begin(), points.end(), lexicographicallyLess);
+  const std::size_t n = points.size();
+  chain.resize(2 * n);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // lower chain
+    while (k >= 2 && !leftTurn(chain[k - 2], chain[k - 1], points[i])) --k;
+    chain[k++] = points[i];
+  }
+  for (std::size_t i = n - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && !leftTurn(chain[k - 2], chain[k - 1], points[i])) --k;
+    chain[k++] = points[i];
+  }
+  hull.vertices.assign(chain.begin(), chain.begin() + static_cast<long>(k - 1));  // the last repeats the first
 }
 
 }  // namespace
 
-bool World::isValidSweep(const Footprint& from, const Footprint& to) const {
-  if (from.bodies.size() != to.bodies.size() || from.spheres.size() != to.spheres.size()) return false;
-  thread_local HullScratch scratch;
-  for (std::size_t i = 0; i < from.bodies.size(); ++i) {
-    const Polygon& a = from.bodies[i];
-    const Polygon& b = to.bodies[i];
-    if (spatial_ || !insideBounds(a, bounds_) || !insideBounds(b, bounds_)) return false;
+bool World::boundSweepEnd(SweepEnd& end) const {
+  const Footprint& f = end.footprint;
+  end.boxes.clear();
+  if (spatial_ ? !f.bodies.empty() : !f.spheres.empty()) return false;
+  for (const Polygon& body : f.bodies) {
+    const std::optional<Aabb> box = boxInsideBounds(body, bounds_);
+    if (!box) return false;
+    end.boxes.push_back(*box);
+  }
+  return std::all_of(f.spheres.begin(), f.spheres.end(), [&](const Sphere& s) { return isInsideBounds(s); });
+}
+
+bool World::isValidSweep(const SweepEnd& from, const SweepEnd& to) const {
+  const Footprint& f = from.footprint;
+  const Footprint& t = to.footprint;
+  if (f.bodies.size() != t.bodies.size() || f.spheres.size() != t.spheres.size()) return false;
+  thread_local Polygon hull;  // keeps its capacity: no allocation per step
+  for (std::size_t i = 0; i < f.bodies.size(); ++i) {
     // The hull lies inside the union's box, so no candidate obstacle there settles the step
     // without building it (the common case away from obstacles).
-    const Aabb box = unionBox(a.boundingBox(), b.boundingBox());
+    const Aabb box = unionBox(from.boxes[i], to.boxes[i]);
     bool built = false;
     const bool collides = impl_->grid.anyOf(box, [&](int k) {
       if (!built) {
-        convexHull(a, b, scratch);
+        convexHull(f.bodies[i], t.bodies[i], hull);
         built = true;
       }
-      return touchesOrOverlaps(scratch.polygon, box, impl_->shapes[static_cast<std::size_t>(k)]);
+      return touchesOrOverlaps(hull, box, impl_->shapes[static_cast<std::size_t>(k)]);
     });
     if (collides) return false;
   }
-  for (std::size_t i = 0; i < from.spheres.size(); ++i) {
-    const Sphere& a = from.spheres[i];
-    const Sphere& b = to.spheres[i];
+  for (std::size_t i = 0; i < f.spheres.size(); ++i) {
+    const Sphere& a = f.spheres[i];
+    const Sphere& b = t.spheres[i];
     const Point3 d{b.center.x - a.center.x, b.center.y - a.center.y, b.center.z - a.center.z};
     const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
     const double radius = std::max(a.radius, b.radius);
@@ -262,8 +304,8 @@ bool World::isValidSweep(const Footprint& from, const Footprint& to) const {
     // length / (2 count) of a centre; rounded up so that the cover never shrinks.
     const double cover = std::nextafter(radius + length / (2.0 * count) + 1e-12, std::numeric_limits<double>::infinity());
     for (int k = 0; k < count; ++k) {
-      const double t = (k + 0.5) / count;
-      const Sphere s{{a.center.x + t * d.x, a.center.y + t * d.y, a.center.z + t * d.z}, cover};
+      const double share = (k + 0.5) / count;
+      const Sphere s{{a.center.x + share * d.x, a.center.y + share * d.y, a.center.z + share * d.z}, cover};
       if (!isValid(s)) return false;
     }
   }

@@ -49,13 +49,23 @@ class World {
   // The same for a spatial world: outside every grown cuboid.
   bool isFreeSpatialPoint(const Point3& p) const;
 
-  // The continuous test of one motion step: valid when the convex hull of each body's two
-  // placements (the same body at the step's two ends, `from.bodies[i]` and `to.bodies[i]`) is
-  // inside the bounds and clear of every obstacle, and each sphere's capsule between its two
-  // centres is covered by valid spheres. A body that strays from its chords by at most d during
-  // the step sweeps only that hull grown by d, so callers grow both ends' bodies by d first
-  // (System::sweepDeviation). Exact on the given vertices, as isValid is.
-  bool isValidSweep(const Footprint& from, const Footprint& to) const;
+  // One end of a motion step: a footprint and, once boundSweepEnd accepted it, each body's box.
+  struct SweepEnd {
+    Footprint footprint;
+    std::vector<Aabb> boxes;
+  };
+  // True when every body and sphere of the end's footprint is inside the bounds (touching
+  // allowed); fills its boxes. A planar body is never inside a spatial world, nor a sphere in a
+  // planar one.
+  bool boundSweepEnd(SweepEnd& end) const;
+  // The continuous test of one motion step between two ends that boundSweepEnd accepted (each
+  // end is bounded once, and a motion's end is the next step's start): valid when the convex
+  // hull of each body's two placements (the same body at both ends) is clear of every
+  // obstacle, and each sphere's capsule between its two centres is covered by valid spheres. A
+  // body that strays from its chords by at most d during the step sweeps only that hull grown
+  // by d, so callers grow both ends' bodies by d first (System::sweepDeviation). Exact on the
+  // given vertices up to the hull's rounding (world.cc).
+  bool isValidSweep(const SweepEnd& from, const SweepEnd& to) const;
 
   // The area of the obstacles inside the bounds (overlaps counted once), for scenario stats.
   double obstacleArea() const;

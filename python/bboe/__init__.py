@@ -25,7 +25,7 @@ def read_results(path):
         con.row_factory = sqlite3.Row
         rows = con.execute("SELECT e.name AS scenario, p.name AS planner, p.settings AS settings, r.* "
                            "FROM runs r JOIN experiments e ON r.experimentid = e.id "
-                           "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id").fetchall()
+                           "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.run_key").fetchall()
         return [dict(row) for row in rows]
     finally:
         con.close()

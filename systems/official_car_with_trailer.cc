@@ -31,8 +31,8 @@ void OfficialCarWithTrailer::derivative(const State& x, const Control& u, State&
 double OfficialCarWithTrailer::sweepDeviation(const State& x, const Control& u, double duration) const {
   // Speed and steering change linearly in time until they saturate: their largest magnitudes are
   // at the motion's ends, and |sin steer| <= min(1, |steer|).
-  const double v = std::max(std::abs(x[3]), std::abs(x[3] + u[0] * duration));
-  const double sin_steer = std::min(1.0, std::max(std::abs(x[4]), std::abs(x[4] + u[1] * duration)));
+  const double v = std::max(std::abs(x[3]), std::abs(saturatedAfter(x, u, 3, 0, duration)));
+  const double sin_steer = std::min(1.0, std::max(std::abs(x[4]), std::abs(saturatedAfter(x, u, 4, 1, duration))));
   const double yaw_rate = v * sin_steer;
   // The centre moves at v cos(steer): its rate of change is at most |a| + v |steer_rate|.
   const double speed_rate = std::abs(u[0]) + v * std::abs(u[1]);

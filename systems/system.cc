@@ -58,7 +58,12 @@ double System::rigidBodyDeviation(double reference_acceleration, double yaw_rate
   // component moves linearly in time, as OMPL interpolates states and as its steps move them.
   // The reference point then runs on its chord, and only the turning bends a body point's path.
   if (d_.integrator == Integrator::kEuler) return h2 / 8.0 * yaw_rate * yaw_rate * reach + kEndSlack;
-  return h2 / 8.0 * (reference_acceleration + (yaw_acceleration + yaw_rate * yaw_rate) * reach) + kEndSlack;
+  const double chord = h2 / 8.0 * (reference_acceleration + (yaw_acceleration + yaw_rate * yaw_rate) * reach);
+  // RK4 clamps a saturated velocity in every stage, so when it saturates within a step the
+  // step's end is off the exact clamped flow by up to dt^2/24 times the accelerations.
+  const double saturation =
+      d_.saturated_indices.empty() ? 0.0 : h2 / 24.0 * (reference_acceleration + yaw_acceleration * reach);
+  return chord + saturation + kEndSlack;
 }
 
 State System::saturated(State x) const {

@@ -2,6 +2,7 @@
 // The robot model: dynamics, bounds, distance, footprint and pose transforms.
 // One immutable System is shared by all threads; callers own their scratch memory.
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -188,6 +189,12 @@ class System {
   // A slack covers RK4's local error and the rounding of grown vertices.
   double rigidBodyDeviation(double reference_acceleration, double yaw_rate, double yaw_acceleration,
                             double reach) const;
+  // x[state_index] after changing at the rate u[control_index] for `duration` seconds (either
+  // sign), held within its state bounds: where a saturated velocity ends.
+  double saturatedAfter(const State& x, const Control& u, int state_index, int control_index, double duration) const {
+    return std::clamp(x[state_index] + u[control_index] * duration, d_.state_bounds.lower[state_index],
+                      d_.state_bounds.upper[state_index]);
+  }
 
   // A rectangle of the given length (along yaw) and width, centred at (cx, cy), grown by inflation.
   static Polygon orientedBox(double cx, double cy, double yaw, double length, double width, double inflation);

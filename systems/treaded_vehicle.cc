@@ -28,8 +28,8 @@ void TreadedVehicle::derivative(const State& x, const Control& u, State& x_dot) 
 double TreadedVehicle::sweepDeviation(const State& x, const Control& u, double duration) const {
   // Each tread speed changes linearly in time until it saturates, so its largest magnitude is at
   // one of the motion's ends.
-  const double left = std::max(std::abs(x[3]), std::abs(x[3] + u[0] * duration));
-  const double right = std::max(std::abs(x[4]), std::abs(x[4] + u[1] * duration));
+  const double left = std::max(std::abs(x[3]), std::abs(saturatedAfter(x, u, 3, 0, duration)));
+  const double right = std::max(std::abs(x[4]), std::abs(saturatedAfter(x, u, 4, 1, duration)));
   const double forward = 0.5 * (left + right);
   const double yaw_rate = (left + right) / track_width_;
   const double forward_rate = 0.5 * (std::abs(u[0]) + std::abs(u[1]));

@@ -60,7 +60,7 @@ def load_runs(db_paths):
             f"{'r.travel_time' if _has_column(con, 'runs', 'travel_time') else 'NULL'}, "
             f"{'r.forward_tree_size' if _has_column(con, 'runs', 'forward_tree_size') else 'NULL'}, "
             f"{connection_column} FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
-            "ORDER BY r.run_key").fetchall()
+            f"ORDER BY {'r.run_key' if _has_column(con, 'runs', 'run_key') else 'r.id'}").fetchall()
         sweep = _manifest_name(con)
         order += [name for (name,) in con.execute("SELECT name FROM plannerConfigs ORDER BY id") if name not in order]
         first_costs = _first_costs(con)

@@ -1,6 +1,8 @@
-// The validator re-checks states with System and World directly, not through
+// The validator re-checks states and sweeps with System and World directly, not through
 // StateValidityChecker: the planners use that class, and a bug in it must not be able to
-// hide itself by being run twice.
+// hide itself by being run twice. (System::sweepDeviation and World::isValidSweep are shared
+// with the planners, as System::step and World::isValid are; the independent re-check of the
+// motion between steps is experiments/certification/substep_recheck.py.)
 #include "framework/validation/validator.h"
 
 #include <fmt/format.h>
@@ -143,22 +145,21 @@ class SolutionChecker {
       if (auto f = checkState(x, index, 0)) return f;
     }
     const int steps = *stepCount(s.duration);
-    const double growth = system_.sweepDeviation(x, s.control, steps * system_.dt());
-    system_.footprint(x, swept_from_.footprint, growth);
-    bool from_inside = world_.boundSweepEnd(swept_from_);
     for (int k = 1; k <= steps; ++k) {
       State next = system_.step(x, s.control);
       cost_ += system_.positionDistance(x, next);
       ++steps_;
       if (auto f = checkState(next, index, k)) return f;
+      // Each step's own bound, the least a planner may have grown it by: the planners bound a
+      // whole motion at once, which is never less.
+      const double growth = system_.sweepDeviation(x, s.control, system_.dt());
+      system_.footprint(x, swept_from_.footprint, growth);
       system_.footprint(next, swept_to_.footprint, growth);
-      const bool to_inside = world_.boundSweepEnd(swept_to_);
-      if (!(growth >= 0.0) || !from_inside || !to_inside || !world_.isValidSweep(swept_from_, swept_to_)) {
+      if (!(growth >= 0.0) || !world_.boundSweepEnd(swept_from_) || !world_.boundSweepEnd(swept_to_) ||
+          !world_.isValidSweep(swept_from_, swept_to_)) {
         return Failure{index, k, fmt::format("collision between steps {} and {} ({} to {}, swept footprint grown by {:.3g})",
                                              k - 1, k, formatVector(x), formatVector(next), growth)};
       }
-      std::swap(swept_from_, swept_to_);
-      from_inside = to_inside;
       x = std::move(next);
     }
     const double gap = stateDifference(system_, s.end, x);

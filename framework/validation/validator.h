@@ -1,7 +1,7 @@
 #pragma once
-// The independent solution validator. It re-integrates every segment with System::step and
-// re-checks every step and the footprint swept between steps against the World; it shares no
-// code with any planner.
+// The solution validator. It re-integrates every segment with System::step and re-checks every
+// step and the footprint swept between steps against the World, sharing no code with the
+// planners beyond the model (System) and the world's exact tests (World).
 
 #include <string>
 

@@ -298,8 +298,9 @@ bool World::isValidSweep(const SweepEnd& from, const SweepEnd& to) const {
     const Point3 d{b.center.x - a.center.x, b.center.y - a.center.y, b.center.z - a.center.z};
     const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
     const double radius = std::max(a.radius, b.radius);
-    const int count = std::clamp(static_cast<int>(std::ceil(length / (2.0 * kCapsuleOverstatement * radius))), 1,
-                                 kMaxCapsuleSpheres);
+    // Clamped as a double: the ratio may be infinite or NaN before the cast.
+    const double wanted = std::ceil(length / (2.0 * kCapsuleOverstatement * radius));
+    const int count = wanted >= 1.0 ? static_cast<int>(std::min(wanted, double{kMaxCapsuleSpheres})) : 1;
     // Every capsule point is within the radius of a segment point, which is within
     // length / (2 count) of a centre; rounded up so that the cover never shrinks.
     const double cover = std::nextafter(radius + length / (2.0 * count) + 1e-12, std::numeric_limits<double>::infinity());

@@ -37,7 +37,7 @@ planners:
   - {{name: ompl.rrt}}
 trials: 2
 time_limit_s: 300
-max_iterations: 400
+max_iterations: 1500
 seed: 3
 smooth: {{shortcut: true, shortcut_time: 0.05}}
 """

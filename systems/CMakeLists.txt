@@ -38,6 +38,7 @@ bboe_add_gtest(bboe_systems_test
     treaded_vehicle_test.cc
     quadrotor_6d_test.cc
     pose_transform_test.cc
+    sweep_deviation_test.cc
     system_registry_test.cc
     model_reader_test.cc
   LIBS bboe_systems)

@@ -54,10 +54,17 @@ def _cells(arms, metric, peers_of):
     return cells
 
 
+def gbrrt_row(arms, column):
+    """The row of the planner BBoE extends in a column: GBRRT-MC where the table splits GBRRT into
+    variants, else GBRRT; never GBRRT-EB, whatever order the rows come in."""
+    rows = {r for (c, r) in arms if c == column}
+    return [r for r in ("GBRRT-MC", "GBRRT") if r in rows][:1]
+
+
 def official_claims(runs):
     published, ours = published_arms(), rerun_arms(runs)
     peers = lambda arms: (lambda column: sorted(r for (c, r) in arms if c == column and r != "BBoE"))
-    gbrrt = lambda arms: (lambda column: [r for (c, r) in arms if c == column and r.startswith("GBRRT")][:1])
+    gbrrt = lambda arms: (lambda column: gbrrt_row(arms, column))
     return [
         Claim(f"{SOURCE}, as published", "BBoE's success rate is the highest in every column (published counts)",
               _cells(published, "success", peers(published))),

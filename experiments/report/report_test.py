@@ -10,7 +10,7 @@ import pytest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "official"))
 
-from official_claims import official_claims, published_arms  # noqa: E402
+from official_claims import gbrrt_row, official_claims, published_arms  # noqa: E402
 from results_data import group_of, load_runs  # noqa: E402
 from significance import holm, less_p, mean_ci95, wilson95  # noqa: E402
 from verdicts import (CONFIRMED, INCONCLUSIVE, NOT_EVALUATED, NOT_SEPARABLE, REFUTED, Arm, Claim,  # noqa: E402
@@ -105,10 +105,10 @@ def test_intervals_match_known_values():
     assert less_p([math.inf] * 5, [math.inf] * 5) == 1.0
 
 
-def make_db(path, rows):
+def make_db(path, rows, budget=10.0):
     con = sqlite3.connect(path)
-    con.executescript("""
-        CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT, timelimit REAL DEFAULT 10.0);
+    con.executescript(f"""
+        CREATE TABLE experiments (id INTEGER PRIMARY KEY, name TEXT, timelimit REAL DEFAULT {budget});
         CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name TEXT, settings TEXT);
         CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, time REAL,
                            solved BOOLEAN, time_to_first_solution REAL, cost REAL, seed VARCHAR(24));""")
@@ -216,3 +216,61 @@ def test_a_scaled_time_past_the_other_budget_ranks_with_its_failures():
 def test_a_claim_with_missing_cells_is_not_confirmed():
     assert aggregate([CONFIRMED, NOT_EVALUATED]) == INCONCLUSIVE
     assert aggregate([NOT_SEPARABLE, NOT_EVALUATED]) == INCONCLUSIVE
+
+
+def test_the_same_trial_under_two_budgets_counts_once_at_the_smaller(tmp_path):
+    # main_results (20 s) and the ablation sweep (60 s) run identical trials: one run per
+    # (experiment, configuration, trial seed), kept at the smaller budget.
+    short, long = str(tmp_path / "short.db"), str(tmp_path / "long.db")
+    make_db(short, [("hard", "bboe[k_bias=0.85]", 1, 0.2, 50.0, "11"), ("hard", "bboe[k_bias=0.85]", 0, None, None, "12")],
+            budget=20.0)
+    make_db(long, [("hard", "bboe[k_bias=0.85]", 1, 0.2, 50.0, "11"), ("hard", "bboe[k_bias=0.85]", 1, 25.0, 52.0, "12"),
+                   ("hard", "bboe[k_bias=0.85]", 1, 0.4, 51.0, "13")], budget=60.0)
+    for paths in ([short, long], [long, short]):
+        runs, _ = load_runs(paths)
+        by_seed = {r.seed: r for r in runs}
+        assert len(runs) == 3
+        assert by_seed["11"].budget == 20.0 and by_seed["12"].budget == 20.0 and not by_seed["12"].solved
+        assert by_seed["13"].budget == 60.0
+
+
+def test_holm_runs_once_over_both_directions():
+    # One cell at p = 0.03 one way: alone per direction it would pass; with its reverse test in
+    # the same family (2 p-values) it is adjusted to 0.06.
+    from verdicts import Cell
+    cell = Cell("g", "time", "a faster than b", "", p_confirm=0.03, p_refute=0.97)
+    claims = judge([Claim("test", "one cell", [cell])])
+    assert claims[0].cells[0].adjusted[0] == pytest.approx(0.06)
+    assert claims[0].cells[0].verdict == INCONCLUSIVE
+
+
+def test_a_pooled_arm_is_censored_run_by_run():
+    # a: 10 unsolved under a 20 s budget and 10 solved at 30 s under 60 s; b: solved at 25 s under
+    # 60 s. At the common 20 s nobody solved anything: not separable, never "confirmed".
+    a = Arm.of("a", [(False, 20.0, None, 20.0)] * 10 + [(True, 30.0, 1.0, 60.0)] * 10)
+    b = Arm.of("b", [(True, 25.0, 1.0, 60.0)] * 20)
+    assert verdict_of(compare("g", "success", a, b)) == NOT_SEPARABLE
+    assert verdict_of(compare("g", "time", a, b)) == NOT_SEPARABLE
+
+
+def test_fewer_than_ten_runs_in_either_arm_are_inconclusive():
+    fast, slow = [0.01 * (i + 1) for i in range(9)], [1.0 + 0.01 * i for i in range(20)]
+    assert verdict_of(compare("g", "time", arm("a", fast), arm("b", slow[:9]))) == INCONCLUSIVE  # both at 9
+    assert verdict_of(compare("g", "time", arm("a", fast), arm("b", slow))) == INCONCLUSIVE      # one at 9
+    assert verdict_of(compare("g", "time", arm("a", fast + [0.1]), arm("b", slow))) == CONFIRMED  # 10 and 20
+
+
+def test_the_cost_metric_ranks_costs_not_times():
+    # a is faster on every run but costlier on every run.
+    a = Arm.of("a", [(True, 0.1 + 0.001 * i, 90.0 + i, 10.0) for i in range(20)])
+    b = Arm.of("b", [(True, 1.0 + 0.001 * i, 50.0 + i, 10.0) for i in range(20)])
+    assert verdict_of(compare("g", "time", a, b)) == CONFIRMED
+    assert verdict_of(compare("g", "cost", a, b)) == REFUTED
+    assert verdict_of(compare("g", "cost", b, a)) == CONFIRMED
+
+
+def test_the_speed_claim_compares_with_gbrrt_mc_never_gbrrt_eb():
+    arms = {("hard", "GBRRT-EB"): None, ("hard", "GBRRT-MC"): None, ("hard", "BBoE"): None, ("treaded", "GBRRT"): None}
+    assert gbrrt_row(arms, "hard") == ["GBRRT-MC"]
+    assert gbrrt_row(arms, "treaded") == ["GBRRT"]
+    assert gbrrt_row({("hard", "GBRRT-EB"): None}, "hard") == []

@@ -47,10 +47,12 @@ class Summary:
 
 def load_runs(db_paths):
     """Runs of one or more results.db files, and the configuration labels in first-seen order.
-    A run repeated across files (same experiment, configuration, seed and budget) counts once."""
+    A trial is one run per (experiment, configuration, trial seed): a seed is derived from those
+    and the trial index alone, so a second copy (another file, or another sweep under another
+    budget) is the same trial again and counts once, at the smallest budget it ran under."""
     if isinstance(db_paths, str):
         db_paths = [db_paths]
-    runs, order, seen = [], [], set()
+    by_trial, order = {}, []
     for db_path in db_paths:
         con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
         connection_column = "r.time_to_first_connection" if _has_column(con, "runs", "time_to_first_connection") else "'nan'"
@@ -67,17 +69,17 @@ def load_runs(db_paths):
         con.close()
         for (run_id, experiment, config, settings, solved, first, wall, cost, seed, budget, solution_file, travel_time, forward_nodes,
              first_connection) in rows:
-            key = (experiment, config, seed, budget)
-            if key in seen:
+            key = (experiment, config, seed)
+            budget = budget if budget is not None else math.inf
+            if key in by_trial and by_trial[key].budget <= budget:
                 continue
-            seen.add(key)
-            runs.append(Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
-                            first if (solved and first is not None) else wall, cost if solved else None, seed or "",
-                            first_costs.get(run_id), budget if budget is not None else math.inf, sweep,
-                            os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
-                            travel_time if solved else None, forward_nodes,
-                            float(first_connection) if first_connection is not None else None))
-    return runs, order
+            by_trial[key] = Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
+                                first if (solved and first is not None) else wall, cost if solved else None, seed or "",
+                                first_costs.get(run_id), budget, sweep,
+                                os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
+                                travel_time if solved else None, forward_nodes,
+                                float(first_connection) if first_connection is not None else None)
+    return list(by_trial.values()), order
 
 
 def _has_column(con, table, column):

@@ -9,7 +9,7 @@ import math
 
 from scipy import stats
 
-ALPHA = 0.05     # one-sided, per claim family, after Holm's correction
+ALPHA = 0.05     # one-sided, after Holm's correction over both directions of every cell of a report
 MIN_TRIALS = 10  # per arm; fewer gives "inconclusive (too few trials)"
 
 

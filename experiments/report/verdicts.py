@@ -6,8 +6,9 @@ A cell compares two arms (or one arm with a threshold) on one metric:
            "a is f times faster than b" compares f * time(a) with time(b);
   cost     Mann-Whitney U on path costs, runs without a path ranked as +inf;
   rate     an exact binomial test of one arm's success rate against a threshold.
-Each cell is tested in both directions at ALPHA. Holm's step-down correction runs across all
-cells of one report, separately for the confirming and the refuting tests. A cell is
+Each cell is tested in both directions at ALPHA. Holm's step-down correction runs once over
+all 2m p-values of one report (both directions of every tested cell), which bounds the
+family-wise error by ALPHA; correcting each direction apart bounds it by 2 ALPHA. A cell is
   confirmed       when its confirming test survives the correction;
   refuted         when the reverse test does;
   inconclusive    when neither does, or an arm has fewer than MIN_TRIALS runs;
@@ -16,7 +17,8 @@ cells of one report, separately for the confirming and the refuting tests. A cel
 A claim over several cells is refuted when any cell is; confirmed when every separable cell is
 (and one is) and none lacks its data; not separable when no cell is separable; not evaluated
 when no cell has data; else inconclusive. Arms run under different time limits are compared
-at the smaller one."""
+at the smaller one, run by run: a run solved after it counts as unsolved, whatever its own
+budget was."""
 
 import math
 from dataclasses import dataclass, field
@@ -47,12 +49,13 @@ class Arm:
                    min((b for _, _, _, b in outcomes), default=math.inf))
 
     def censored_at(self, limit):
-        """The same runs judged at a smaller budget: a solution found after `limit` was not found."""
-        if self.times is None or limit >= self.budget:
+        """The same runs judged at budget `limit`: a solution found after it was not found. Run by
+        run, since an arm may pool runs under several budgets (its own is their smallest)."""
+        if self.times is None:
             return self
         keep = [t is not None and t <= limit for t in self.times]
         return Arm(self.label, self.runs, sum(keep), [t if k else None for t, k in zip(self.times, keep)],
-                   [c if k else None for c, k in zip(self.costs, keep)], limit)
+                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget))
 
     def describe(self):
         rate = f"{self.solved}/{self.runs}"
@@ -144,10 +147,11 @@ class Claim:
 
 
 def judge(claims):
-    """Holm across every tested cell of these claims, then each cell's and claim's verdict."""
+    """Holm once over both directions of every tested cell of these claims, then each cell's and
+    claim's verdict."""
     tested = [c for claim in claims for c in claim.cells if not c.status]
-    confirm = holm([c.p_confirm for c in tested])
-    refute = holm([c.p_refute for c in tested])
+    adjusted = holm([c.p_confirm for c in tested] + [c.p_refute for c in tested])
+    confirm, refute = adjusted[:len(tested)], adjusted[len(tested):]
     for c, pc, pr in zip(tested, confirm, refute):
         c.adjusted = (pc, pr)
         c.verdict = CONFIRMED if pc < ALPHA else REFUTED if pr < ALPHA else INCONCLUSIVE
@@ -181,10 +185,10 @@ def markdown(claims, title):
     order = [CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED]
     lines = [f"# {title}", "",
              f"Verdicts: " + ", ".join(f"{counts[v]} {v}" for v in order if v in counts) + ".", "",
-             f"How they are tested: one-sided tests at alpha = {ALPHA}, Holm-corrected across every tested cell "
-             f"of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
+             f"How they are tested: one-sided tests at alpha = {ALPHA}, in both directions, Holm-corrected once "
+             f"across both directions of every tested cell of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
-             "Each k_bias is judged on its own; arms under different time limits are compared at the smaller. "
+             "Each k_bias is judged on its own; arms under different time limits are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
              "not separable if no cell is (all at 100 % or all at 0 %).", ""]
     for claim in claims:

@@ -12,7 +12,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 from official_claims import gbrrt_row, official_claims, published_arms  # noqa: E402
 from results_data import group_of, load_runs  # noqa: E402
-from significance import holm, less_p, mean_ci95, wilson95  # noqa: E402
+from significance import hodges_lehmann_ratio, holm, less_p, mean_ci95, wilson95  # noqa: E402
 from verdicts import (CONFIRMED, INCONCLUSIVE, NOT_EVALUATED, NOT_SEPARABLE, REFUTED, Arm, Claim,  # noqa: E402
                       aggregate, compare, judge, rate)
 
@@ -274,3 +274,24 @@ def test_the_speed_claim_compares_with_gbrrt_mc_never_gbrrt_eb():
     assert gbrrt_row(arms, "hard") == ["GBRRT-MC"]
     assert gbrrt_row(arms, "treaded") == ["GBRRT"]
     assert gbrrt_row({("hard", "GBRRT-EB"): None}, "hard") == []
+
+
+def test_hodges_lehmann_ratio_against_a_worked_example():
+    # a / b over all 9 pairs of (1, 2, 3) and (2, 4, 6): 1/6 1/4 1/3 1/2 1/2 1/2 3/4 1 3/2.
+    estimate, low, high = hodges_lehmann_ratio([1.0, 2.0, 3.0], [2.0, 4.0, 6.0])
+    assert estimate == pytest.approx(0.5)
+    assert (low, high) == (pytest.approx(1 / 6), pytest.approx(1.5))  # 3 a side: the whole range
+    a, b = [0.5 * (i + 1) for i in range(20)], [float(i + 1) for i in range(20)]
+    estimate, low, high = hodges_lehmann_ratio(a, b)
+    assert estimate == pytest.approx(0.5, rel=0.05) and low < 0.5 < high < 1.0
+    # Unsolved runs (+inf): every ratio against them is 0, two of them tie at 1.
+    assert hodges_lehmann_ratio([1.0] * 10, [math.inf] * 10)[0] == 0.0
+    assert hodges_lehmann_ratio([math.inf] * 10, [math.inf] * 10)[0] == 1.0
+
+
+def test_time_and_cost_cells_carry_their_ratio():
+    fast, slow = arm("fast", [0.01 * (i + 1) for i in range(20)]), arm("slow", [1.0 + 0.01 * i for i in range(20)])
+    cell = compare("g", "time", fast, slow)
+    estimate, low, high = (float(x) for x in cell.effect.replace("[", "").replace("]", "").replace(",", "").split())
+    assert low <= estimate <= high < 1.0
+    assert compare("g", "success", fast, slow).effect == ""

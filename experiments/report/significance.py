@@ -1,5 +1,5 @@
 """The statistics of the claims check and the tables, all from scipy: one-sided tests, Holm's
-correction, Wilson intervals and Student t intervals.
+correction, Wilson intervals, Student t intervals, and Hodges-Lehmann ratios.
 
 Censoring: a trial that found no solution within its budget has an unknown time beyond the
 budget, so it ranks as +inf (slower than every solved trial); never are times compared over
@@ -7,6 +7,7 @@ solved runs alone. The same holds for cost: a run without a path ranks behind ev
 
 import math
 
+import numpy as np
 from scipy import stats
 
 ALPHA = 0.05     # one-sided, after Holm's correction over both directions of every cell of a report
@@ -68,3 +69,23 @@ def holm(pvalues):
         running = max(running, min(1.0, (len(pvalues) - rank) * pvalues[i]))
         adjusted[i] = running
     return adjusted
+
+
+def hodges_lehmann_ratio(a, b):
+    """How many times b's values a's are, as (estimate, low, high): the Hodges-Lehmann shift of
+    the log values (the median of all pairwise log ratios) and its 95 % interval, the order
+    statistics the Mann-Whitney test's normal approximation puts at the 2.5 % and 97.5 % points
+    (Moses' interval). +inf values (unsolved runs) stay +inf, so a ratio against one is 0 and a
+    ratio of two is 1 (a tie); nan for an empty arm."""
+    if not a or not b:
+        return (math.nan, math.nan, math.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        log_a = np.log(np.asarray(a, dtype=float))
+        log_b = np.log(np.asarray(b, dtype=float))
+        d = (log_a[:, None] - log_b[None, :]).ravel()
+    d[np.isnan(d)] = 0.0  # inf - inf: two unsolved runs tie
+    d.sort()
+    n, m = len(a), len(b)
+    k = math.floor(n * m / 2.0 - stats.norm.ppf(0.975) * math.sqrt(n * m * (n + m + 1) / 12.0))
+    low, high = (d[k], d[n * m - 1 - k]) if k >= 0 else (-math.inf, math.inf)
+    return tuple(float(np.exp(x)) for x in (np.median(d), low, high))

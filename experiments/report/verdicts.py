@@ -23,7 +23,8 @@ budget was."""
 import math
 from dataclasses import dataclass, field
 
-from significance import ALPHA, MIN_TRIALS, holm, less_p, rate_above_p, rate_below_p, success_greater_p
+from significance import (ALPHA, MIN_TRIALS, hodges_lehmann_ratio, holm, less_p, rate_above_p, rate_below_p,
+                          success_greater_p)
 from results_data import group_of, median
 
 CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
@@ -79,6 +80,7 @@ class Cell:
     status: str = ""          # "" when tested; else its verdict before any test
     verdict: str = ""
     adjusted: tuple = (math.nan, math.nan)
+    effect: str = ""          # time and cost: "0.62 [0.51, 0.74]", a's values over b's (Hodges-Lehmann)
 
 
 def _too_few(*arms):
@@ -121,7 +123,13 @@ def compare(group, metric, a, b, factor=1.0):
     xa = [math.inf if v is None or (metric == "time" and factor * v >= limit) else factor * v for v in values(a)]
     xb = [math.inf if v is None else v for v in values(b)]
     cell.p_confirm, cell.p_refute = less_p(xa, xb), less_p(xb, xa)
+    cell.effect = effect_text(*hodges_lehmann_ratio([math.inf if v is None else v for v in values(a)], xb))
     return cell
+
+
+def effect_text(estimate, low, high):
+    """A ratio and its interval as a table shows it: "0.62 [0.51, 0.74]"."""
+    return f"{estimate:.3g} [{low:.3g}, {high:.3g}]"
 
 
 def rate(group, a, threshold, below=True):
@@ -190,16 +198,18 @@ def markdown(claims, title):
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
              "Each k_bias is judged on its own; arms under different time limits are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
-             "not separable if no cell is (all at 100 % or all at 0 %).", ""]
+             "not separable if no cell is (all at 100 % or all at 0 %). "
+             "Time and cost cells give a's values over b's: the Hodges-Lehmann ratio (the median of all pairwise "
+             "ratios, unsolved runs as +inf) with its 95 % interval.", ""]
     for claim in claims:
         lines.append(f"## {claim.text}: **{claim.verdict}**")
         lines.append(f"Source: {claim.source}.")
         lines.append("")
-        lines.append("| scenario | cell | verdict | p (confirm; refute), Holm | numbers |")
-        lines.append("|---|---|---|---|---|")
+        lines.append("| scenario | cell | verdict | p (confirm; refute), Holm | a / b, 95 % | numbers |")
+        lines.append("|---|---|---|---|---|---|")
         for c in claim.cells:
             p = "" if c.status else f"{c.adjusted[0]:.3g}; {c.adjusted[1]:.3g}"
-            lines.append(f"| {c.group} | {c.text or '-'} | {c.verdict} | {p} | {c.evidence} |")
+            lines.append(f"| {c.group} | {c.text or '-'} | {c.verdict} | {p} | {c.effect or '-'} | {c.evidence} |")
         lines.append("")
     return "\n".join(lines) + "\n"
 

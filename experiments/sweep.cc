@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <utility>
 
 #include "experiments/results_db.h"
 #include "experiments/sweep_progress.h"
@@ -51,6 +52,7 @@ SweepSummary runSweep(const Manifest& manifest, const std::string& out_dir, cons
   for (const TrialSpec& spec : planned) {
     if (finished.count(spec.key) == 0) pending.push_back(spec);
   }
+  pending = interleaved(std::move(pending), manifest.seed);
 
   SweepProgress progress(progress_out, planned.size(), finished.size(), db.solvedCount());
   std::mutex record_mutex;  // one writer on the connection, one transaction at a time

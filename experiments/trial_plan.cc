@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <utility>
 
 #include "framework/bundle/checksum.h"
 #include "framework/core/random.h"
@@ -31,6 +32,17 @@ std::vector<TrialSpec> enumerateTrials(const Manifest& manifest) {
         trials.push_back({s, c, t, trialSeed(manifest.seed, scenario, config, t), fmt::format("{}/{}/{}", scenario, config, t)});
       }
     }
+  }
+  return trials;
+}
+
+std::vector<TrialSpec> interleaved(std::vector<TrialSpec> trials, std::uint64_t seed) {
+  // A stream of its own: the run order must not share draws with any trial's seed.
+  constexpr std::uint64_t kRunOrderStream = 0x52554E4F52444552ull;  // "RUNORDER"
+  SplitMix64 rng = SplitMix64::forElement(seed, kRunOrderStream);
+  for (std::size_t i = trials.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(i) - 1));
+    std::swap(trials[i - 1], trials[j]);
   }
   return trials;
 }

@@ -26,6 +26,12 @@ std::uint64_t trialSeed(std::uint64_t base_seed, const std::string& scenario_lab
 // Scenario-major, then configuration, then trial index.
 std::vector<TrialSpec> enumerateTrials(const Manifest& manifest);
 
+// The order a sweep runs its trials in: a permutation fixed by `seed` (Fisher-Yates on
+// SplitMix64), so that the load beside a trial does not follow its planner or scenario, as it
+// would in enumeration order. Results never depend on it (see above); resumes and shards are
+// unaffected, as both work by key.
+std::vector<TrialSpec> interleaved(std::vector<TrialSpec> trials, std::uint64_t seed);
+
 // The key as a file name: characters other than [A-Za-z0-9._=,-] become '_', '/' becomes "__".
 std::string trialFileStem(const std::string& key);
 

@@ -47,5 +47,34 @@ TEST(TrialPlan, FileStemsAreSafe) {
   EXPECT_EQ(trialFileStem("a b/c"), "a_b__c");
 }
 
+
+TEST(TrialPlan, TrialsRunInAnInterleavedOrderFixedByTheSeed) {
+  Manifest m = twoByTwo();
+  m.scenarios.push_back({"medium", "/x/medium.yaml", "", 0});
+  m.scenarios.push_back({"very_hard", "/x/very_hard.yaml", "", 0});
+  m.planners.push_back({"gbrrt", nlohmann::json::object(), "gbrrt"});
+  m.trials = 10;
+  const std::vector<TrialSpec> blocked = enumerateTrials(m);
+  const std::vector<TrialSpec> order = interleaved(blocked, m.seed);
+  ASSERT_EQ(order.size(), 120u);
+  std::multiset<std::string> before, after;
+  for (const TrialSpec& t : blocked) before.insert(t.key);
+  for (const TrialSpec& t : order) after.insert(t.key);
+  EXPECT_EQ(before, after);  // a permutation
+  std::vector<std::string> keys, again;
+  for (const TrialSpec& t : order) keys.push_back(t.key);
+  for (const TrialSpec& t : interleaved(blocked, m.seed)) again.push_back(t.key);
+  EXPECT_EQ(keys, again);  // fixed by the seed
+  // In enumeration order 108 of 119 neighbours share scenario and planner; interleaved, few do.
+  int same_block = 0;
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    same_block += order[i].scenario_index == order[i - 1].scenario_index && order[i].config_index == order[i - 1].config_index;
+  }
+  EXPECT_LT(same_block, 30);
+  std::vector<std::string> other;
+  for (const TrialSpec& t : interleaved(blocked, m.seed + 1)) other.push_back(t.key);
+  EXPECT_NE(keys, other);
+}
+
 }  // namespace
 }  // namespace bboe

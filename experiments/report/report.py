@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "official"))
 
 from claims import paper_claims  # noqa: E402
 from figures import bubble_chart, cost_chart, distributions, success_over_time, vehicle_panels  # noqa: E402
-from verdicts import arms_of, judge, markdown  # noqa: E402
+from verdicts import NOT_EVALUATED, arms_of, judge, markdown  # noqa: E402
 from results_data import ABLATION_PLANNERS, DIFFICULTIES, VEHICLES, group_of, load_runs, summarise  # noqa: E402
 from tables import anytime_table, grid_table, row_table  # noqa: E402
 from official_claims import official_claims  # noqa: E402
@@ -102,16 +102,28 @@ def main():
     written += ["tables.md", "tables.tex"]
 
     figures_md = "\n".join(f"![{name}]({name})" for name in written if name.endswith(".png"))
-    arms = arms_of(runs)
-    claims = judge(paper_claims(arms) + official_claims(runs))
+    claims, skipped = claims_for(runs)
     write(os.path.join(args.out, "summary.md"),
           markdown(claims, "The seed paper's and the official Table II's claims against these results")
-          + f"\nData: {', '.join(dbs)}: {len(runs)} runs, {sum(r.solved for r in runs)} solved. "
+          + f"\n{skipped}\n\nData: {', '.join(dbs)}: {len(runs)} runs, {sum(r.solved for r in runs)} solved. "
           f"Tables: [tables.md](tables.md), [tables.tex](tables.tex).\n\n{figures_md}\n")
     written.append("summary.md")
     for name in written:
         print(os.path.join(args.out, name))
     return 0
+
+
+def claims_for(runs):
+    """The claims these runs test, judged (Holm over them alone), and one line naming how many
+    were skipped. The official Table II's claims join only when an official_table2 sweep is
+    among the runs: its published counts are no test of a user's own sweep."""
+    official = official_claims(runs) if any(r.sweep.startswith("official_table2") for r in runs) else []
+    judged = judge(paper_claims(arms_of(runs)) + official)
+    tested = [c for c in judged if c.verdict != NOT_EVALUATED]
+    skipped = len(judged) - len(tested)
+    line = (f"Skipped {skipped} claims these results hold no runs for (of {len(judged)}; the official Table II's "
+            f"{'included' if official else 'left out: no official_table2 sweep'}).")
+    return tested, line
 
 
 if __name__ == "__main__":

@@ -295,3 +295,27 @@ def test_time_and_cost_cells_carry_their_ratio():
     estimate, low, high = (float(x) for x in cell.effect.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= estimate <= high < 1.0
     assert compare("g", "success", fast, slow).effect == ""
+
+
+def test_arms_from_different_sweeps_are_not_compared():
+    fast = Arm.of("a", [(True, 0.01 * (i + 1), 1.0, 20.0) for i in range(20)], {"main_results"})
+    slow = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 60.0) for i in range(20)], {"ablation_n"})
+    cell = compare("g", "time", fast, slow)
+    assert verdict_of(cell) == NOT_EVALUATED and "different sweeps" in cell.evidence
+    pooled = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results", "ablation_n"})
+    assert verdict_of(compare("g", "time", fast, pooled)) == NOT_EVALUATED
+    same = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results"})
+    assert verdict_of(compare("g", "time", fast, same)) == CONFIRMED
+    published = Arm("b (published)", 50, 10)  # counts without a sweep: compared as before
+    assert compare("g", "success", fast, published).status != NOT_EVALUATED
+
+
+def test_a_users_report_holds_only_the_claims_its_runs_test():
+    from report import claims_for
+    from results_data import Run
+    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep="mine")
+            for config in ("bboe[k_bias=0.85]", "gbrrt") for i in range(12)]
+    claims, skipped = claims_for(runs)
+    assert claims and all(c.verdict != NOT_EVALUATED for c in claims)
+    assert not any("published" in c.text for c in claims)  # no official sweep: no Table II claims
+    assert skipped.startswith("Skipped ") and "no official_table2 sweep" in skipped and "\n" not in skipped

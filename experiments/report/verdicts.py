@@ -16,7 +16,8 @@ family-wise error by ALPHA; correcting each direction apart bounds it by 2 ALPHA
                   neither solved any (time, cost): no test can tell them apart.
 A claim over several cells is refuted when any cell is; confirmed when every separable cell is
 (and one is) and none lacks its data; not separable when no cell is separable; not evaluated
-when no cell has data; else inconclusive. Arms run under different time limits are compared
+when no cell has data; else inconclusive. Arms from different sweeps (manifests) are not
+compared: the cell is not evaluated, and says why. Arms run under different time limits are compared
 at the smaller one, run by run: a run solved after it counts as unsolved, whatever its own
 budget was."""
 
@@ -41,13 +42,14 @@ class Arm:
     times: list = None   # per run, None when unsolved
     costs: list = None
     budget: float = math.inf  # the smallest time limit among its runs
+    sweeps: frozenset = frozenset()  # the manifests its runs came from; empty for published data
 
     @classmethod
-    def of(cls, label, outcomes):
+    def of(cls, label, outcomes, sweeps=()):
         outcomes = [tuple(o) + (math.inf,) * (4 - len(o)) for o in outcomes]
         return cls(label, len(outcomes), sum(1 for s, _, _, _ in outcomes if s),
                    [t if s else None for s, t, _, _ in outcomes], [c if s else None for s, _, c, _ in outcomes],
-                   min((b for _, _, _, b in outcomes), default=math.inf))
+                   min((b for _, _, _, b in outcomes), default=math.inf), frozenset(s for s in sweeps if s))
 
     def censored_at(self, limit):
         """The same runs judged at budget `limit`: a solution found after it was not found. Run by
@@ -56,7 +58,7 @@ class Arm:
             return self
         keep = [t is not None and t <= limit for t in self.times]
         return Arm(self.label, self.runs, sum(keep), [t if k else None for t, k in zip(self.times, keep)],
-                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget))
+                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget), self.sweeps)
 
     def describe(self):
         rate = f"{self.solved}/{self.runs}"
@@ -92,6 +94,11 @@ def compare(group, metric, a, b, factor=1.0):
     if a is None or b is None:
         missing = " and ".join(x for x, arm in (("a", a), ("b", b)) if arm is None)
         return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
+    # Two sweeps differ in more than their planners (the load beside each trial, the budget,
+    # what else ran): a comparison holds within one sweep only.
+    if a.sweeps and b.sweeps and (len(a.sweeps | b.sweeps) > 1):
+        return Cell(group, metric, "", f"not compared: arms from different sweeps ({', '.join(sorted(a.sweeps | b.sweeps))})",
+                    status=NOT_EVALUATED)
     # Arms run under different budgets are compared at the smaller one.
     limit = min(a.budget, b.budget)
     a, b = a.censored_at(limit), b.censored_at(limit)
@@ -196,7 +203,8 @@ def markdown(claims, title):
              f"How they are tested: one-sided tests at alpha = {ALPHA}, in both directions, Holm-corrected once "
              f"across both directions of every tested cell of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
-             "Each k_bias is judged on its own; arms under different time limits are compared at the smaller, run by run. "
+             "Each k_bias is judged on its own; arms from different sweeps are never compared; arms under different time limits "
+             "are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
              "not separable if no cell is (all at 100 % or all at 0 %). "
              "Time and cost cells give a's values over b's: the Hodges-Lehmann ratio (the median of all pairwise "
@@ -216,7 +224,9 @@ def markdown(claims, title):
 
 def arms_of(runs):
     """{(group, config label): Arm} of loaded runs (results_data.load_runs)."""
-    outcomes = {}
+    outcomes, sweeps = {}, {}
     for r in runs:
-        outcomes.setdefault((group_of(r.experiment), r.config), []).append((r.solved, r.time, r.cost, r.budget))
-    return {key: Arm.of(key[1], values) for key, values in outcomes.items()}
+        key = (group_of(r.experiment), r.config)
+        outcomes.setdefault(key, []).append((r.solved, r.time, r.cost, r.budget))
+        sweeps.setdefault(key, set()).add(r.sweep)
+    return {key: Arm.of(key[1], values, sweeps[key]) for key, values in outcomes.items()}

@@ -319,3 +319,14 @@ def test_a_users_report_holds_only_the_claims_its_runs_test():
     assert claims and all(c.verdict != NOT_EVALUATED for c in claims)
     assert not any("published" in c.text for c in claims)  # no official sweep: no Table II claims
     assert skipped.startswith("Skipped ") and "no official_table2 sweep" in skipped and "\n" not in skipped
+
+
+def test_holm_spans_the_whole_report_not_one_claim():
+    # Two one-cell claims at p = 0.02: per claim each would be adjusted to 0.04 and confirmed;
+    # over the report's four p-values the smaller is adjusted to 0.08.
+    from verdicts import Cell
+    claims = [Claim("test", f"claim {i}", [Cell("g", "time", "a faster than b", "", p_confirm=0.02, p_refute=0.98)])
+              for i in range(2)]
+    judged = judge(claims)
+    assert [c.cells[0].adjusted[0] for c in judged] == [pytest.approx(0.08)] * 2
+    assert all(c.verdict == INCONCLUSIVE for c in judged)

@@ -101,10 +101,14 @@ def main():
     write(os.path.join(args.out, "tables.tex"), "\n".join(tex))
     written += ["tables.md", "tables.tex"]
 
-    figures_md = "\n".join(f"![{name}]({name})" for name in written if name.endswith(".png"))
+    curves = [name for name in written if name.startswith("success_")]
+    figures_md = "\n".join(f"![{name}]({name})" for name in written if name.endswith(".png") and name not in curves)
     claims, skipped = claims_for(runs)
+    title, verdicts = markdown(claims, "The seed paper's and the official Table II's claims against these results").split("\n", 1)
+    curves_md = "\n".join(f"![{name}]({name})" for name in curves)
     write(os.path.join(args.out, "summary.md"),
-          markdown(claims, "The seed paper's and the official Table II's claims against these results")
+          f"{title}\n\nSuccess over time per scenario group comes first: the verdicts below test cut-offs of it.\n\n"
+          f"{curves_md}\n{verdicts}"
           + f"\n{skipped}\n\nData: {', '.join(dbs)}: {len(runs)} runs, {sum(r.solved for r in runs)} solved. "
           f"Tables: [tables.md](tables.md), [tables.tex](tables.tex).\n\n{figures_md}\n")
     written.append("summary.md")

@@ -199,7 +199,8 @@ def markdown(claims, title):
         counts[claim.verdict] = counts.get(claim.verdict, 0) + 1
     order = [CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED]
     lines = [f"# {title}", "",
-             f"Verdicts: " + ", ".join(f"{counts[v]} {v}" for v in order if v in counts) + ".", "",
+             ("Verdicts: " + ", ".join(f"{counts[v]} {v}" for v in order if v in counts) + "." if counts
+              else "Verdicts: none; no claim is tested by these results."), "",
              f"How they are tested: one-sided tests at alpha = {ALPHA}, in both directions, Holm-corrected once "
              f"across both directions of every tested cell of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "

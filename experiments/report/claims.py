@@ -11,6 +11,9 @@ CLUTTERED = ["hard", "very_hard"]
 NARROW = ["narrow_gap", "narrow_zigzag", "bug_trap", "dead_end_corridor"]
 K = ["0.75", "0.85", "0.95"]
 PAPER = "seed paper"
+# The narrow tier's scenes and its 2 s budget are this project's (the budget chosen from a BBoE
+# pilot), so its claims test our hypotheses after Fig. 5, not the paper's.
+OURS = "this project's hypothesis after the seed paper's Fig. 5 (our narrow scenes, a budget from a BBoE pilot)"
 
 
 def bboe(k):
@@ -32,9 +35,9 @@ def paper_claims(arms):
               cells_vs(arms, DIFFICULTIES, "success", every_k, ["gbrrt", "rrt"])),
         claim("Fig. 5 caption", "BBoE (each k_bias) finds solutions faster than RRT and GBRRT, on every difficulty",
               cells_vs(arms, DIFFICULTIES, "time", every_k, ["gbrrt", "rrt"])),
-        claim("Fig. 5 caption, carried to the narrow tier", "On the narrow tier, BBoE (each k_bias) has a higher success rate than RRT and GBRRT",
+        Claim(OURS, "On the narrow tier, BBoE (each k_bias) has a higher success rate than RRT and GBRRT",
               cells_vs(arms, NARROW, "success", every_k, ["gbrrt", "rrt"])),
-        claim("Fig. 5 caption, carried to the narrow tier", "On the narrow tier, BBoE (each k_bias) finds solutions faster than RRT and GBRRT",
+        Claim(OURS, "On the narrow tier, BBoE (each k_bias) finds solutions faster than RRT and GBRRT",
               cells_vs(arms, NARROW, "time", every_k, ["gbrrt", "rrt"])),
         claim("Fig. 5 caption; Sec. IV-B1", "BBoE's paths are cheaper than GBRRT's and RRT's with little clutter (easy, medium)",
               cells_vs(arms, ["easy", "medium"], "cost", every_k, ["gbrrt", "rrt"])),

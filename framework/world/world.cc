@@ -50,7 +50,7 @@ std::optional<Aabb> boxInsideBounds(const Polygon& body, const Aabb& bounds) {
   Aabb box{first.x, first.y, first.x, first.y};
   bool nan = false;
   for (const Point2& p : body.vertices) {
-    nan |= std::isnan(p.x) | std::isnan(p.y);
+    nan = nan || std::isnan(p.x) || std::isnan(p.y);
     box.min_x = p.x < box.min_x ? p.x : box.min_x;
     box.min_y = p.y < box.min_y ? p.y : box.min_y;
     box.max_x = p.x > box.max_x ? p.x : box.max_x;

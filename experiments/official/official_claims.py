@@ -41,7 +41,8 @@ def rerun_arms(runs):
             chosen = [r for r in in_column if matches(r, planner, row_params(params, column))]
             if chosen and (column, row) not in arms:
                 arms[(column, row)] = Arm.of(f"{chosen[0].config} (ours as {row})",
-                                             [(r.solved, r.time, r.cost, r.budget) for r in chosen])
+                                             [(r.solved, r.time, r.cost, r.budget) for r in chosen],
+                                             {r.sweep for r in chosen}, [r.experiment for r in chosen])
     return arms
 
 

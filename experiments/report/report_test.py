@@ -12,7 +12,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 from official_claims import gbrrt_row, official_claims, published_arms  # noqa: E402
 from results_data import group_of, load_runs  # noqa: E402
-from significance import hodges_lehmann_ratio, holm, less_p, mean_ci95, wilson95  # noqa: E402
+from significance import (cmh_greater_p, hodges_lehmann_ratio, holm, less_p, mean_ci95, stratified_less_p,  # noqa: E402
+                          wilson95)
 from verdicts import (CONFIRMED, INCONCLUSIVE, NOT_EVALUATED, NOT_SEPARABLE, REFUTED, Arm, Claim,  # noqa: E402
                       aggregate, compare, judge, rate)
 
@@ -330,3 +331,32 @@ def test_holm_spans_the_whole_report_not_one_claim():
     judged = judge(claims)
     assert [c.cells[0].adjusted[0] for c in judged] == [pytest.approx(0.08)] * 2
     assert all(c.verdict == INCONCLUSIVE for c in judged)
+
+
+def test_stratified_tests_against_worked_values():
+    # One world, 5 of 5 against 0 of 5: excess 2.5, variance 25 * 25 / (100 * 9), z = 3.
+    assert cmh_greater_p([(5, 5, 0, 5)]) == pytest.approx(0.0013499, rel=1e-4)
+    assert cmh_greater_p([(5, 5, 5, 5)] * 4) == 1.0  # no world varies
+    # One world, a = 1..5 below b = 6..10: 25 pairs a < b, mean 12.5, variance 25 * 11 / 12.
+    z = 12.5 / math.sqrt(25 * 11 / 12)
+    from scipy import stats
+    assert stratified_less_p([([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])]) == pytest.approx(stats.norm.sf(z))
+    # Three such worlds: the weights cancel, z grows by sqrt(3).
+    assert stratified_less_p([([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])] * 3) == pytest.approx(stats.norm.sf(z * math.sqrt(3)))
+
+
+def test_a_tier_of_worlds_is_tested_world_by_world():
+    # Two worlds, 10 runs each per arm: a is faster within each world, though world w2's times
+    # are ten times w1's. The cell uses the stratified test and says so.
+    worlds = ["w1"] * 10 + ["w2"] * 10
+    a = Arm.of("a", [(True, s * (0.1 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], {"t"}, worlds)
+    b = Arm.of("b", [(True, s * (0.2 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], {"t"}, worlds)
+    cell = compare("tier", "time", a, b)
+    assert "stratified by world: 2" in cell.evidence
+    by_world = [([x for x, w in zip(a.times, worlds) if w == v], [y for y, w in zip(b.times, worlds) if w == v])
+                for v in ("w1", "w2")]
+    assert cell.p_confirm == pytest.approx(stratified_less_p(by_world))
+    assert verdict_of(compare("tier", "time", a, b)) == CONFIRMED
+    success = compare("tier", "success", Arm.of("a", [(True, 1.0, 1.0, 60.0)] * 20, {"t"}, worlds),
+                      Arm.of("b", [(True, 1.0, 1.0, 60.0)] * 10 + [(False, 60.0, None, 60.0)] * 10, {"t"}, worlds))
+    assert success.p_confirm == pytest.approx(cmh_greater_p([(10, 10, 10, 10), (10, 10, 0, 10)]))

@@ -89,3 +89,44 @@ def hodges_lehmann_ratio(a, b):
     k = math.floor(n * m / 2.0 - stats.norm.ppf(0.975) * math.sqrt(n * m * (n + m + 1) / 12.0))
     low, high = (d[k], d[n * m - 1 - k]) if k >= 0 else (-math.inf, math.inf)
     return tuple(float(np.exp(x)) for x in (np.median(d), low, high))
+
+
+def cmh_greater_p(tables):
+    """One-sided Cochran-Mantel-Haenszel p-value for "a's success rate exceeds b's" over strata
+    (worlds), each (solved_a, runs_a, solved_b, runs_b): the sum of a's successes against its
+    expectation given each stratum's margins, normal approximation. 1.0 when no stratum varies."""
+    excess, variance = 0.0, 0.0
+    for solved_a, runs_a, solved_b, runs_b in tables:
+        n = runs_a + runs_b
+        solved = solved_a + solved_b
+        if n < 2:
+            continue
+        excess += solved_a - runs_a * solved / n
+        variance += runs_a * runs_b * solved * (n - solved) / (n * n * (n - 1))
+    if variance <= 0.0:
+        return 1.0
+    return float(stats.norm.sf(excess / math.sqrt(variance)))
+
+
+def stratified_less_p(strata):
+    """One-sided van Elteren p-value for "a tends to be smaller than b" over strata (worlds),
+    each (a values, b values), inf allowed (censored): per stratum the Mann-Whitney count of
+    pairs a < b (ties 1/2) against its null mean and tie-corrected variance, weighted by
+    1 / (n + 1), normal approximation. 1.0 when no stratum has variance."""
+    excess, variance = 0.0, 0.0
+    for a, b in strata:
+        n_a, n_b = len(a), len(b)
+        n = n_a + n_b
+        if n_a == 0 or n_b == 0 or n < 2:
+            continue
+        ranks = stats.rankdata([min(x, 1e300) for x in a + b])
+        u_less = n_a * n_b + n_a * (n_a + 1) / 2.0 - float(sum(ranks[:n_a]))  # pairs a < b, ties 1/2
+        _, counts = np.unique(ranks, return_counts=True)
+        ties = float(sum(t ** 3 - t for t in counts))
+        var = n_a * n_b / 12.0 * ((n + 1) - ties / (n * (n - 1)))
+        weight = 1.0 / (n + 1)
+        excess += weight * (u_less - n_a * n_b / 2.0)
+        variance += weight * weight * var
+    if variance <= 0.0:
+        return 1.0
+    return float(stats.norm.sf(excess / math.sqrt(variance)))

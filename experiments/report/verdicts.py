@@ -16,7 +16,9 @@ family-wise error by ALPHA; correcting each direction apart bounds it by 2 ALPHA
                   neither solved any (time, cost): no test can tell them apart.
 A claim over several cells is refuted when any cell is; confirmed when every separable cell is
 (and one is) and none lacks its data; not separable when no cell is separable; not evaluated
-when no cell has data; else inconclusive. Arms from different sweeps (manifests) are not
+when no cell has data; else inconclusive. A group of several worlds (the official tiers, the
+randomized groups) is tested world by world: Cochran-Mantel-Haenszel for success, van Elteren's
+stratified rank test for time and cost. Arms from different sweeps (manifests) are not
 compared: the cell is not evaluated, and says why. Arms run under different time limits are compared
 at the smaller one, run by run: a run solved after it counts as unsolved, whatever its own
 budget was."""
@@ -24,8 +26,8 @@ budget was."""
 import math
 from dataclasses import dataclass, field
 
-from significance import (ALPHA, MIN_TRIALS, hodges_lehmann_ratio, holm, less_p, rate_above_p, rate_below_p,
-                          success_greater_p)
+from significance import (ALPHA, MIN_TRIALS, cmh_greater_p, hodges_lehmann_ratio, holm, less_p, rate_above_p,
+                          rate_below_p, stratified_less_p, success_greater_p)
 from results_data import group_of, median
 
 CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
@@ -43,13 +45,15 @@ class Arm:
     costs: list = None
     budget: float = math.inf  # the smallest time limit among its runs
     sweeps: frozenset = frozenset()  # the manifests its runs came from; empty for published data
+    strata: list = None  # per run, the world it ran in; None when unknown
 
     @classmethod
-    def of(cls, label, outcomes, sweeps=()):
+    def of(cls, label, outcomes, sweeps=(), strata=None):
         outcomes = [tuple(o) + (math.inf,) * (4 - len(o)) for o in outcomes]
         return cls(label, len(outcomes), sum(1 for s, _, _, _ in outcomes if s),
                    [t if s else None for s, t, _, _ in outcomes], [c if s else None for s, _, c, _ in outcomes],
-                   min((b for _, _, _, b in outcomes), default=math.inf), frozenset(s for s in sweeps if s))
+                   min((b for _, _, _, b in outcomes), default=math.inf), frozenset(s for s in sweeps if s),
+                   list(strata) if strata is not None else None)
 
     def censored_at(self, limit):
         """The same runs judged at budget `limit`: a solution found after it was not found. Run by
@@ -58,7 +62,8 @@ class Arm:
             return self
         keep = [t is not None and t <= limit for t in self.times]
         return Arm(self.label, self.runs, sum(keep), [t if k else None for t, k in zip(self.times, keep)],
-                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget), self.sweeps)
+                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget), self.sweeps,
+                   self.strata)
 
     def describe(self):
         rate = f"{self.solved}/{self.runs}"
@@ -85,6 +90,20 @@ class Cell:
     effect: str = ""          # time and cost: "0.62 [0.51, 0.74]", a's values over b's (Hodges-Lehmann)
 
 
+def _shared_worlds(a, b):
+    """The worlds both arms ran in, when their runs are spread over several (the official tiers'
+    10 worlds x 5 repeats, the randomized groups): runs of one world are not independent trials
+    of the group, so such cells are tested world by world (CMH, van Elteren). Empty otherwise."""
+    if a.strata is None or b.strata is None:
+        return []
+    worlds = sorted(set(a.strata) & set(b.strata))
+    return worlds if len(worlds) > 1 else []
+
+
+def _in(arm, world, values):
+    return [v for v, w in zip(values, arm.strata) if w == world]
+
+
 def _too_few(*arms):
     return any(a.runs < MIN_TRIALS for a in arms)
 
@@ -105,11 +124,19 @@ def compare(group, metric, a, b, factor=1.0):
     word = {"success": "higher success than", "time": "faster than", "cost": "cheaper than"}[metric]
     text = f"{a.label} {word} {b.label}" if factor == 1.0 else f"{a.label} {factor:g}x faster than {b.label}"
     cell = Cell(group, metric, text, f"{a.describe()}; {b.describe()}")
+    worlds = _shared_worlds(a, b)
+    if worlds:
+        cell.evidence += f" (stratified by world: {len(worlds)})"
     if metric == "success":
         if (a.solved == a.runs and b.solved == b.runs) or (a.solved == 0 and b.solved == 0):
             cell.status = NOT_SEPARABLE
         elif _too_few(a, b):
             cell.status = INCONCLUSIVE
+        elif worlds:
+            tables = [(sum(t is not None for t in _in(a, w, a.times)), len(_in(a, w, a.times)),
+                       sum(t is not None for t in _in(b, w, b.times)), len(_in(b, w, b.times))) for w in worlds]
+            cell.p_confirm = cmh_greater_p(tables)
+            cell.p_refute = cmh_greater_p([(sb, nb, sa, na) for sa, na, sb, nb in tables])
         else:
             cell.p_confirm = success_greater_p(a.solved, a.runs, b.solved, b.runs)
             cell.p_refute = success_greater_p(b.solved, b.runs, a.solved, a.runs)
@@ -129,7 +156,12 @@ def compare(group, metric, a, b, factor=1.0):
     # such a scaled time ranks with b's unsolved runs, never below them.
     xa = [math.inf if v is None or (metric == "time" and factor * v >= limit) else factor * v for v in values(a)]
     xb = [math.inf if v is None else v for v in values(b)]
-    cell.p_confirm, cell.p_refute = less_p(xa, xb), less_p(xb, xa)
+    if worlds:
+        by_world = [(_in(a, w, xa), _in(b, w, xb)) for w in worlds]
+        cell.p_confirm = stratified_less_p(by_world)
+        cell.p_refute = stratified_less_p([(y, x) for x, y in by_world])
+    else:
+        cell.p_confirm, cell.p_refute = less_p(xa, xb), less_p(xb, xa)
     cell.effect = effect_text(*hodges_lehmann_ratio([math.inf if v is None else v for v in values(a)], xb))
     return cell
 
@@ -204,7 +236,8 @@ def markdown(claims, title):
              f"How they are tested: one-sided tests at alpha = {ALPHA}, in both directions, Holm-corrected once "
              f"across both directions of every tested cell of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
-             "Each k_bias is judged on its own; arms from different sweeps are never compared; arms under different time limits "
+             "Groups of several worlds are tested world by world (Cochran-Mantel-Haenszel for success, van Elteren for time "
+             "and cost). Each k_bias is judged on its own; arms from different sweeps are never compared; arms under different time limits "
              "are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
              "not separable if no cell is (all at 100 % or all at 0 %). "
@@ -225,9 +258,10 @@ def markdown(claims, title):
 
 def arms_of(runs):
     """{(group, config label): Arm} of loaded runs (results_data.load_runs)."""
-    outcomes, sweeps = {}, {}
+    outcomes, sweeps, worlds = {}, {}, {}
     for r in runs:
         key = (group_of(r.experiment), r.config)
         outcomes.setdefault(key, []).append((r.solved, r.time, r.cost, r.budget))
         sweeps.setdefault(key, set()).add(r.sweep)
-    return {key: Arm.of(key[1], values, sweeps[key]) for key, values in outcomes.items()}
+        worlds.setdefault(key, []).append(r.experiment)
+    return {key: Arm.of(key[1], values, sweeps[key], worlds[key]) for key, values in outcomes.items()}

@@ -303,8 +303,10 @@ def test_arms_from_different_sweeps_are_not_compared():
     slow = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 60.0) for i in range(20)], {"ablation_n"})
     cell = compare("g", "time", fast, slow)
     assert verdict_of(cell) == NOT_EVALUATED and "different sweeps" in cell.evidence
-    pooled = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results", "ablation_n"})
+    pooled = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], frozenset())  # no sweep holds all
     assert verdict_of(compare("g", "time", fast, pooled)) == NOT_EVALUATED
+    shared = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results", "ablation_n"})
+    assert verdict_of(compare("g", "time", fast, shared)) == CONFIRMED  # its trials are main_results' too
     same = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results"})
     assert verdict_of(compare("g", "time", fast, same)) == CONFIRMED
     published = Arm("b (published)", 50, 10)  # counts without a sweep: compared as before
@@ -314,7 +316,8 @@ def test_arms_from_different_sweeps_are_not_compared():
 def test_a_users_report_holds_only_the_claims_its_runs_test():
     from report import claims_for
     from results_data import Run
-    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep="mine")
+    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep="mine",
+                sweeps=frozenset({"mine"}))
             for config in ("bboe[k_bias=0.85]", "gbrrt") for i in range(12)]
     claims, skipped = claims_for(runs)
     assert claims and all(c.verdict != NOT_EVALUATED for c in claims)
@@ -360,3 +363,28 @@ def test_a_tier_of_worlds_is_tested_world_by_world():
     success = compare("tier", "success", Arm.of("a", [(True, 1.0, 1.0, 60.0)] * 20, {"t"}, worlds),
                       Arm.of("b", [(True, 1.0, 1.0, 60.0)] * 10 + [(False, 60.0, None, 60.0)] * 10, {"t"}, worlds))
     assert success.p_confirm == pytest.approx(cmh_greater_p([(10, 10, 10, 10), (10, 10, 0, 10)]))
+
+
+def test_a_trial_shared_by_two_sweeps_serves_comparisons_in_either(tmp_path):
+    # main_results and the ablation sweep share bboe's trials; bboe_no_strategy ran in the
+    # ablation sweep only, gbrrt in main_results only. Both comparisons stay within one sweep.
+    from verdicts import arms_of
+    main, ablation = str(tmp_path / "main.db"), str(tmp_path / "ablation.db")
+    bboe = [("hard", "bboe[k_bias=0.85]", 1, 0.1 + 0.01 * i, 50.0, str(i)) for i in range(12)]
+    make_db(main, bboe + [("hard", "gbrrt", 1, 1.0 + 0.01 * i, 50.0, str(100 + i)) for i in range(12)], budget=20.0)
+    make_db(ablation, bboe + [("hard", "bboe_no_strategy", 1, 1.0 + 0.01 * i, 50.0, str(200 + i)) for i in range(12)],
+            budget=60.0)
+    for path, name in ((main, "main_results"), (ablation, "ablation")):
+        con = sqlite3.connect(path)
+        con.executescript(f"CREATE TABLE bboe_sweep (key TEXT PRIMARY KEY, value TEXT);"
+                          f"INSERT INTO bboe_sweep VALUES ('manifest_name', '{name}');")
+        con.commit()
+        con.close()
+    runs, _ = load_runs([main, ablation])
+    assert len(runs) == 36
+    arms = arms_of(runs)
+    a = arms[("hard", "bboe[k_bias=0.85]")]
+    assert a.sweeps == {"main_results", "ablation"} and a.budget == 20.0
+    assert verdict_of(compare("hard", "time", a, arms[("hard", "gbrrt")])) == CONFIRMED
+    assert verdict_of(compare("hard", "time", a, arms[("hard", "bboe_no_strategy")])) == CONFIRMED
+    assert verdict_of(compare("hard", "time", arms[("hard", "gbrrt")], arms[("hard", "bboe_no_strategy")])) == NOT_EVALUATED

@@ -30,6 +30,9 @@ class Run:
     # Connecting searches: when the trees first met (seam open); None when they never did, NaN when
     # the database predates the column.
     time_to_first_connection: float = None
+    # Every sweep the trial was found in (a trial shared by two manifests is one run of both);
+    # empty when no database names its manifest.
+    sweeps: frozenset = frozenset()
 
 
 @dataclass
@@ -71,14 +74,19 @@ def load_runs(db_paths):
              first_connection) in rows:
             key = (experiment, config, seed)
             budget = budget if budget is not None else math.inf
-            if key in by_trial and by_trial[key].budget <= budget:
-                continue
+            found_in = frozenset([sweep] if sweep else [])
+            if key in by_trial:
+                kept = by_trial[key]
+                found_in |= kept.sweeps
+                if kept.budget <= budget:
+                    kept.sweeps = found_in
+                    continue
             by_trial[key] = Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
                                 first if (solved and first is not None) else wall, cost if solved else None, seed or "",
                                 first_costs.get(run_id), budget, sweep,
                                 os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
                                 travel_time if solved else None, forward_nodes,
-                                float(first_connection) if first_connection is not None else None)
+                                float(first_connection) if first_connection is not None else None, found_in)
     return list(by_trial.values()), order
 
 

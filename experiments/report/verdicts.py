@@ -44,15 +44,17 @@ class Arm:
     times: list = None   # per run, None when unsolved
     costs: list = None
     budget: float = math.inf  # the smallest time limit among its runs
-    sweeps: frozenset = frozenset()  # the manifests its runs came from; empty for published data
+    # The sweeps (manifests) that hold every one of its runs; None when unknown (published data,
+    # databases that do not name their manifest), empty when no sweep holds them all.
+    sweeps: frozenset = None
     strata: list = None  # per run, the world it ran in; None when unknown
 
     @classmethod
-    def of(cls, label, outcomes, sweeps=(), strata=None):
+    def of(cls, label, outcomes, sweeps=None, strata=None):
         outcomes = [tuple(o) + (math.inf,) * (4 - len(o)) for o in outcomes]
         return cls(label, len(outcomes), sum(1 for s, _, _, _ in outcomes if s),
                    [t if s else None for s, t, _, _ in outcomes], [c if s else None for s, _, c, _ in outcomes],
-                   min((b for _, _, _, b in outcomes), default=math.inf), frozenset(s for s in sweeps if s),
+                   min((b for _, _, _, b in outcomes), default=math.inf), None if sweeps is None else frozenset(sweeps),
                    list(strata) if strata is not None else None)
 
     def censored_at(self, limit):
@@ -115,8 +117,9 @@ def compare(group, metric, a, b, factor=1.0):
         return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
     # Two sweeps differ in more than their planners (the load beside each trial, the budget,
     # what else ran): a comparison holds within one sweep only.
-    if a.sweeps and b.sweeps and (len(a.sweeps | b.sweeps) > 1):
-        return Cell(group, metric, "", f"not compared: arms from different sweeps ({', '.join(sorted(a.sweeps | b.sweeps))})",
+    if a.sweeps is not None and b.sweeps is not None and not (a.sweeps & b.sweeps):
+        return Cell(group, metric, "", f"not compared: arms from different sweeps, none holding both ({a.label}: "
+                    f"{', '.join(sorted(a.sweeps)) or 'several'}; {b.label}: {', '.join(sorted(b.sweeps)) or 'several'})",
                     status=NOT_EVALUATED)
     # Arms run under different budgets are compared at the smaller one.
     limit = min(a.budget, b.budget)
@@ -262,6 +265,13 @@ def arms_of(runs):
     for r in runs:
         key = (group_of(r.experiment), r.config)
         outcomes.setdefault(key, []).append((r.solved, r.time, r.cost, r.budget))
-        sweeps.setdefault(key, set()).add(r.sweep)
+        sweeps.setdefault(key, []).append(r.sweeps)
         worlds.setdefault(key, []).append(r.experiment)
-    return {key: Arm.of(key[1], values, sweeps[key], worlds[key]) for key, values in outcomes.items()}
+    return {key: Arm.of(key[1], values, sweeps_holding_all(sweeps[key]), worlds[key]) for key, values in outcomes.items()}
+
+
+def sweeps_holding_all(per_run):
+    """The sweeps that hold every run, from each run's set; None when a run names none."""
+    if any(not s for s in per_run):
+        return None
+    return frozenset.intersection(*per_run)

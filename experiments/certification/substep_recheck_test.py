@@ -9,6 +9,7 @@ each one between two steps.
 
     experiments/certification/substep_recheck_test.py BBOE_BINARY
 """
+import functools
 import json
 import pathlib
 import subprocess
@@ -22,9 +23,13 @@ INPUTS = ROOT / "experiments" / "smoothing" / "inputs"
 STEP_CHECKED = ROOT / "tests" / "data" / "certification"
 
 
+@functools.lru_cache(maxsize=None)
+def problem(scenario):
+    return load_problem(ROOT / "experiments" / "scenarios" / f"{scenario}.yaml")
+
+
 def collisions(scenario, path):
-    robot, world, euler = load_problem(ROOT / "experiments" / "scenarios" / f"{scenario}.yaml")
-    found, _ = recheck(robot, world, euler, json.loads(path.read_text()))
+    found, _ = recheck(*problem(scenario), json.loads(path.read_text()))
     return found
 
 

@@ -35,13 +35,13 @@ SweptMotion::SweptMotion(const StateValidityChecker& checker, const State& start
       ws_(ws),
       growth_(checker.inflation() + checker.system().sweepDeviation(start, u, duration)) {
   checker.system().footprint(start, ws_.previous.footprint, growth_);
-  start_inside_ = checker.world().boundSweepEnd(ws_.previous);
+  // NaN growth (a NaN control or state) must refuse every step, not grow nothing.
+  usable_ = growth_ >= 0.0 && checker.world().boundSweepEnd(ws_.previous);
 }
 
 bool SweptMotion::stepTo(const State& next) {
   const System& system = checker_.system();
-  // NaN growth (a NaN control or state) must refuse, not grow nothing.
-  if (!start_inside_ || !(growth_ >= 0.0) || !system.stateInBounds(next)) return false;
+  if (!usable_ || !system.stateInBounds(next)) return false;
   system.footprint(next, ws_.next.footprint, growth_);
   const World& world = checker_.world();
   if (!world.boundSweepEnd(ws_.next) || !world.isValidSweep(ws_.previous, ws_.next)) return false;

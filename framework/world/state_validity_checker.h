@@ -70,7 +70,7 @@ class SweptMotion {
   const StateValidityChecker& checker_;
   ValidityWorkspace& ws_;
   double growth_;
-  bool start_inside_;
+  bool usable_;  // a finite growth and a start inside the bounds
 };
 
 }  // namespace bboe

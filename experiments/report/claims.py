@@ -6,6 +6,9 @@ from verdicts import Claim, compare, rate
 
 DIFFICULTIES = ["easy", "medium", "hard", "very_hard"]
 CLUTTERED = ["hard", "very_hard"]
+# Five generated worlds per difficulty (experiments/main_results_generated.yaml), tested world by
+# world: the Fig. 5 claims on more than one world per difficulty.
+GENERATED = [f"random_{d}" for d in DIFFICULTIES]
 # This project's narrow tier (experiments/narrow_tier.yaml): the Fig. 5 claims carried to scenes
 # where success rates can separate.
 NARROW = ["narrow_gap", "narrow_zigzag", "bug_trap", "dead_end_corridor"]
@@ -35,6 +38,10 @@ def paper_claims(arms):
               cells_vs(arms, DIFFICULTIES, "success", every_k, ["gbrrt", "rrt"])),
         claim("Fig. 5 caption", "BBoE (each k_bias) finds solutions faster than RRT and GBRRT, on every difficulty",
               cells_vs(arms, DIFFICULTIES, "time", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption, on generated worlds", "BBoE (each k_bias) has a higher success rate than RRT and GBRRT, "
+              "on five generated worlds of every difficulty", cells_vs(arms, GENERATED, "success", every_k, ["gbrrt", "rrt"])),
+        claim("Fig. 5 caption, on generated worlds", "BBoE (each k_bias) finds solutions faster than RRT and GBRRT, "
+              "on five generated worlds of every difficulty", cells_vs(arms, GENERATED, "time", every_k, ["gbrrt", "rrt"])),
         Claim(OURS, "On the narrow tier, BBoE (each k_bias) has a higher success rate than RRT and GBRRT",
               cells_vs(arms, NARROW, "success", every_k, ["gbrrt", "rrt"])),
         Claim(OURS, "On the narrow tier, BBoE (each k_bias) finds solutions faster than RRT and GBRRT",

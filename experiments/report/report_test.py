@@ -295,7 +295,7 @@ def test_time_and_cost_cells_carry_their_ratio():
     cell = compare("g", "time", fast, slow)
     estimate, low, high = (float(x) for x in cell.effect.replace("[", "").replace("]", "").replace(",", "").split())
     assert low <= estimate <= high < 1.0
-    assert compare("g", "success", fast, slow).effect == ""
+    assert compare("g", "success", fast, slow).effect == "+0.00 [-0.16, +0.16]"
 
 
 def test_arms_from_different_sweeps_are_not_compared():
@@ -388,3 +388,38 @@ def test_a_trial_shared_by_two_sweeps_serves_comparisons_in_either(tmp_path):
     assert verdict_of(compare("hard", "time", a, arms[("hard", "gbrrt")])) == CONFIRMED
     assert verdict_of(compare("hard", "time", a, arms[("hard", "bboe_no_strategy")])) == CONFIRMED
     assert verdict_of(compare("hard", "time", arms[("hard", "gbrrt")], arms[("hard", "bboe_no_strategy")])) == NOT_EVALUATED
+
+
+def test_shipped_reports_regenerate_byte_for_byte_and_a_changed_byte_fails(tmp_path):
+    import shipped_reports
+    results, paper = tmp_path / "results", tmp_path / "paper"
+    (results / "tiny").mkdir(parents=True)
+    make_db(str(results / "tiny" / "results.db"),
+            [("hard", "bboe[k_bias=0.85]", 1, 0.1 * i, 50.0 + i, str(i)) for i in range(1, 11)]
+            + [("hard", "gbrrt", 1, 0.3 * i, 52.0 + i, str(i)) for i in range(1, 11)])
+    reports = {"tiny_report": ["tiny"]}
+    assert shipped_reports.pack(str(paper), reports, str(results)) == 0
+    assert shipped_reports.missing_sweeps(str(paper), reports) == []
+    assert shipped_reports.missing_sweeps(str(paper), {"other": ["absent"]}) == ["absent"]
+    assert shipped_reports.write_all(str(paper), reports) == 0
+    summary = paper / "tiny_report" / "summary.md"
+    assert "Data: tiny/results.db: 20 runs, 20 solved." in summary.read_text()
+    assert shipped_reports.check_all(str(paper), reports) == 0
+    summary.write_bytes(summary.read_bytes() + b" ")
+    assert shipped_reports.check_all(str(paper), reports) == 1
+
+
+def test_success_and_rate_cells_carry_their_effect_with_an_interval():
+    from significance import success_difference
+    # Newcombe (1998), method 10, for 15/20 against 10/20: 0.25 [-0.0468, 0.4936].
+    estimate, low, high = success_difference(15, 20, 10, 20)
+    assert estimate == pytest.approx(0.25)
+    assert (low, high) == pytest.approx((-0.046836, 0.493646), abs=1e-5)
+    a = Arm.of("a", [(i < 15, 1.0 if i < 15 else None, 1.0 if i < 15 else None, 10.0) for i in range(20)])
+    b = Arm.of("b", [(i < 10, 1.0 if i < 10 else None, 1.0 if i < 10 else None, 10.0) for i in range(20)])
+    assert compare("hard", "success", a, b).effect == "+0.25 [-0.05, +0.49]"
+    full = Arm.of("full", [(True, 1.0, 1.0, 10.0)] * 20)
+    assert compare("hard", "success", full, full).effect == "+0.00 [-0.16, +0.16]"
+    none = Arm.of("none", [(False, None, None, 10.0)] * 20)
+    # 0 of 20: Wilson's 95 % interval is [0, 0.161].
+    assert rate("hard", none, 0.05).effect == "0 [0, 0.161]"

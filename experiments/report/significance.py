@@ -1,5 +1,6 @@
 """The statistics of the claims check and the tables, all from scipy: one-sided tests, Holm's
-correction, Wilson intervals, Student t intervals, and Hodges-Lehmann ratios.
+correction, Wilson intervals, Student t intervals, and Hodges-Lehmann ratios; Newcombe's interval
+of a difference of success rates from statsmodels.
 
 Censoring: a trial that found no solution within its budget has an unknown time beyond the
 budget, so it ranks as +inf (slower than every solved trial); never are times compared over
@@ -9,6 +10,7 @@ import math
 
 import numpy as np
 from scipy import stats
+from statsmodels.stats.proportion import confint_proportions_2indep
 
 ALPHA = 0.05     # one-sided, after Holm's correction over both directions of every cell of a report
 MIN_TRIALS = 10  # per arm; fewer gives "inconclusive (too few trials)"
@@ -20,6 +22,15 @@ def wilson95(solved, runs):
         return (math.nan, math.nan)
     ci = stats.binomtest(solved, runs).proportion_ci(confidence_level=0.95, method="wilson")
     return (ci.low, ci.high)
+
+
+def success_difference(solved_a, runs_a, solved_b, runs_b):
+    """a's success rate minus b's, as (estimate, low, high): Newcombe's hybrid score interval
+    (95 %), which stays inside [-1, 1] and is sound at 0 and 100 %; nan for an empty arm."""
+    if runs_a == 0 or runs_b == 0:
+        return (math.nan, math.nan, math.nan)
+    low, high = confint_proportions_2indep(solved_a, runs_a, solved_b, runs_b, method="newcomb", compare="diff")
+    return (solved_a / runs_a - solved_b / runs_b, float(low), float(high))
 
 
 def mean_ci95(values):

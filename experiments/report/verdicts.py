@@ -27,7 +27,7 @@ import math
 from dataclasses import dataclass, field
 
 from significance import (ALPHA, MIN_TRIALS, cmh_greater_p, hodges_lehmann_ratio, holm, less_p, rate_above_p,
-                          rate_below_p, stratified_less_p, success_greater_p)
+                          rate_below_p, stratified_less_p, success_difference, success_greater_p, wilson95)
 from results_data import group_of, median
 
 CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
@@ -89,7 +89,9 @@ class Cell:
     status: str = ""          # "" when tested; else its verdict before any test
     verdict: str = ""
     adjusted: tuple = (math.nan, math.nan)
-    effect: str = ""          # time and cost: "0.62 [0.51, 0.74]", a's values over b's (Hodges-Lehmann)
+    # Time and cost: "0.62 [0.51, 0.74]", a's values over b's (Hodges-Lehmann); success: a's rate
+    # minus b's, "+0.25 [-0.05, +0.49]" (Newcombe); rate: the rate (Wilson).
+    effect: str = ""
 
 
 def _shared_worlds(a, b):
@@ -131,6 +133,7 @@ def compare(group, metric, a, b, factor=1.0):
     if worlds:
         cell.evidence += f" (stratified by world: {len(worlds)})"
     if metric == "success":
+        cell.effect = difference_text(*success_difference(a.solved, a.runs, b.solved, b.runs))
         if (a.solved == a.runs and b.solved == b.runs) or (a.solved == 0 and b.solved == 0):
             cell.status = NOT_SEPARABLE
         elif _too_few(a, b):
@@ -174,12 +177,18 @@ def effect_text(estimate, low, high):
     return f"{estimate:.3g} [{low:.3g}, {high:.3g}]"
 
 
+def difference_text(estimate, low, high):
+    """A difference of rates and its interval: "+0.25 [-0.05, +0.49]"."""
+    return f"{estimate:+.2f} [{low:+.2f}, {high:+.2f}]"
+
+
 def rate(group, a, threshold, below=True):
     """Cell: a's success rate below (or above) threshold."""
     if a is None:
         return Cell(group, "rate", "", "no data", status=NOT_EVALUATED)
     word = "below" if below else "above"
     cell = Cell(group, "rate", f"{a.label} success {word} {100 * threshold:.0f} %", a.describe())
+    cell.effect = effect_text(a.solved / a.runs, *wilson95(a.solved, a.runs)) if a.runs else ""
     if a.runs < MIN_TRIALS:
         cell.status = INCONCLUSIVE
         return cell
@@ -244,13 +253,14 @@ def markdown(claims, title):
              "are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
              "not separable if no cell is (all at 100 % or all at 0 %). "
-             "Time and cost cells give a's values over b's: the Hodges-Lehmann ratio (the median of all pairwise "
-             "ratios, unsolved runs as +inf) with its 95 % interval.", ""]
+             "Effect sizes, each with its 95 % interval: time and cost cells give a's values over b's, the Hodges-Lehmann "
+             "ratio (the median of all pairwise ratios, unsolved runs as +inf); success cells a's success rate minus b's "
+             "over all their runs (Newcombe's interval); rate cells the rate (Wilson's interval).", ""]
     for claim in claims:
         lines.append(f"## {claim.text}: **{claim.verdict}**")
         lines.append(f"Source: {claim.source}.")
         lines.append("")
-        lines.append("| scenario | cell | verdict | p (confirm; refute), Holm | a / b, 95 % | numbers |")
+        lines.append("| scenario | cell | verdict | p (confirm; refute), Holm | effect, 95 % | numbers |")
         lines.append("|---|---|---|---|---|---|")
         for c in claim.cells:
             p = "" if c.status else f"{c.adjusted[0]:.3g}; {c.adjusted[1]:.3g}"

@@ -36,3 +36,6 @@ add_test(NAME Smoothing.PathLowerBound
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/smoothing/path_lower_bound_test.py)
 add_test(NAME Report.ClaimsVerdictsAndResultsData
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.py)
+# Every shipped report under paper/ regenerates byte for byte from the committed raw data.
+add_test(NAME Report.ShippedReportsRegenerateFromTheRawData
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/shipped_reports.py check)

@@ -27,8 +27,9 @@ PAPER = os.path.join(ROOT, "paper")
 # Each shipped report (a folder of paper/) and the sweeps it reads, in the order report.py gets them.
 CLAIMS_SWEEPS = ["main_results", "main_results_generated", "unicycle_car", "ablation_directionality_strategy",
                  "ablation_n", "narrow_tier"]
-REPORTS = {name: [name] for name in CLAIMS_SWEEPS + ["main_results_short", "randomized", "bundle_planners", "beyond_paper"]}
+REPORTS = {name: [name] for name in CLAIMS_SWEEPS + ["main_results_short", "randomized", "bundle_planners", "beyond_paper", "ompl_peers"]}
 REPORTS["claims"] = CLAIMS_SWEEPS
+REPORTS["official_benchmark/claims"] = ["official_table2", "official_table2_car_with_trailer", "official_table2_treaded"]
 TEXT_FILES = ("summary.md", "tables.md", "tables.tex")
 # Each compressed file stays under this (issue 28: under 2 MiB a file).
 MAX_PACKED_BYTES = 2 * 1024 * 1024

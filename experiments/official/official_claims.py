@@ -13,7 +13,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "report"))
 sys.path.insert(0, HERE)
 from side_by_side import COLUMNS, ROWS, column_of, matches, official_row, row_params  # noqa: E402
-from verdicts import Arm, Claim, compare, sweeps_holding_all  # noqa: E402
+from verdicts import Arm, Claim, compare  # noqa: E402
 
 PUBLISHED = os.path.join(HERE, "published_results.yaml")
 SOURCE = "official repository README, Table II"
@@ -40,9 +40,7 @@ def rerun_arms(runs):
                 continue
             chosen = [r for r in in_column if matches(r, planner, row_params(params, column))]
             if chosen and (column, row) not in arms:
-                arms[(column, row)] = Arm.of(f"{chosen[0].config} (ours as {row})",
-                                             [(r.solved, r.time, r.cost, r.budget) for r in chosen],
-                                             sweeps_holding_all([r.sweeps for r in chosen]), [r.experiment for r in chosen])
+                arms[(column, row)] = Arm.of_runs(f"{chosen[0].config} (ours as {row})", chosen)
     return arms
 
 

@@ -299,16 +299,22 @@ def test_time_and_cost_cells_carry_their_ratio():
 
 
 def test_arms_from_different_sweeps_are_not_compared():
-    fast = Arm.of("a", [(True, 0.01 * (i + 1), 1.0, 20.0) for i in range(20)], {"main_results"})
-    slow = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 60.0) for i in range(20)], {"ablation_n"})
+    def arm_in(label, times, per_sweep_times):
+        """An arm pooled from `times`, and as each named sweep ran it."""
+        return Arm.of(label, [(True, t, 1.0, 20.0) for t in times],
+                      {s: Arm.of(label, [(True, t, 1.0, 20.0) for t in ts]) for s, ts in per_sweep_times.items()})
+    fast_times, slow_times = [0.01 * (i + 1) for i in range(20)], [1.0 + 0.01 * i for i in range(20)]
+    fast = arm_in("a", fast_times, {"main_results": fast_times})
+    slow = arm_in("b", slow_times, {"ablation_n": slow_times})
     cell = compare("g", "time", fast, slow)
     assert verdict_of(cell) == NOT_EVALUATED and "different sweeps" in cell.evidence
-    pooled = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], frozenset())  # no sweep holds all
-    assert verdict_of(compare("g", "time", fast, pooled)) == NOT_EVALUATED
-    shared = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results", "ablation_n"})
-    assert verdict_of(compare("g", "time", fast, shared)) == CONFIRMED  # its trials are main_results' too
-    same = Arm.of("b", [(True, 1.0 + 0.01 * i, 1.0, 20.0) for i in range(20)], {"main_results"})
+    same = arm_in("b", slow_times, {"main_results": slow_times})
     assert verdict_of(compare("g", "time", fast, same)) == CONFIRMED
+    # Pooled, b is the slower; as the one sweep that ran both ran it, b is the faster: the cell
+    # reads that sweep's copies, never the pool.
+    shared = arm_in("b", slow_times, {"ablation_n": slow_times, "main_results": [t / 1000 for t in slow_times]})
+    cell = compare("g", "time", fast, shared)
+    assert verdict_of(cell) == REFUTED and "(sweep main_results)" in cell.evidence
     published = Arm("b (published)", 50, 10)  # counts without a sweep: compared as before
     assert compare("g", "success", fast, published).status != NOT_EVALUATED
 
@@ -316,8 +322,7 @@ def test_arms_from_different_sweeps_are_not_compared():
 def test_a_users_report_holds_only_the_claims_its_runs_test():
     from report import claims_for
     from results_data import Run
-    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep="mine",
-                sweeps=frozenset({"mine"}))
+    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep="mine")
             for config in ("bboe[k_bias=0.85]", "gbrrt") for i in range(12)]
     claims, skipped = claims_for(runs)
     assert claims and all(c.verdict != NOT_EVALUATED for c in claims)
@@ -352,26 +357,29 @@ def test_a_tier_of_worlds_is_tested_world_by_world():
     # Two worlds, 10 runs each per arm: a is faster within each world, though world w2's times
     # are ten times w1's. The cell uses the stratified test and says so.
     worlds = ["w1"] * 10 + ["w2"] * 10
-    a = Arm.of("a", [(True, s * (0.1 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], {"t"}, worlds)
-    b = Arm.of("b", [(True, s * (0.2 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], {"t"}, worlds)
+    a = Arm.of("a", [(True, s * (0.1 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], None, worlds)
+    b = Arm.of("b", [(True, s * (0.2 + 0.01 * i), 1.0, 60.0) for s in (1, 10) for i in range(10)], None, worlds)
     cell = compare("tier", "time", a, b)
     assert "stratified by world: 2" in cell.evidence
     by_world = [([x for x, w in zip(a.times, worlds) if w == v], [y for y, w in zip(b.times, worlds) if w == v])
                 for v in ("w1", "w2")]
     assert cell.p_confirm == pytest.approx(stratified_less_p(by_world))
     assert verdict_of(compare("tier", "time", a, b)) == CONFIRMED
-    success = compare("tier", "success", Arm.of("a", [(True, 1.0, 1.0, 60.0)] * 20, {"t"}, worlds),
-                      Arm.of("b", [(True, 1.0, 1.0, 60.0)] * 10 + [(False, 60.0, None, 60.0)] * 10, {"t"}, worlds))
+    success = compare("tier", "success", Arm.of("a", [(True, 1.0, 1.0, 60.0)] * 20, None, worlds),
+                      Arm.of("b", [(True, 1.0, 1.0, 60.0)] * 10 + [(False, 60.0, None, 60.0)] * 10, None, worlds))
     assert success.p_confirm == pytest.approx(cmh_greater_p([(10, 10, 10, 10), (10, 10, 0, 10)]))
 
 
 def test_a_trial_shared_by_two_sweeps_serves_comparisons_in_either(tmp_path):
     # main_results and the ablation sweep share bboe's trials; bboe_no_strategy ran in the
-    # ablation sweep only, gbrrt in main_results only. Both comparisons stay within one sweep.
+    # ablation sweep only, gbrrt in main_results only. Both comparisons stay within one sweep,
+    # and each reads bboe's trials as that sweep ran them (slower beside main_results' load).
     from verdicts import arms_of
     main, ablation = str(tmp_path / "main.db"), str(tmp_path / "ablation.db")
     bboe = [("hard", "bboe[k_bias=0.85]", 1, 0.1 + 0.01 * i, 50.0, str(i)) for i in range(12)]
-    make_db(main, bboe + [("hard", "gbrrt", 1, 1.0 + 0.01 * i, 50.0, str(100 + i)) for i in range(12)], budget=20.0)
+    bboe_loaded = [(e, c, s, 3.0 + t, cost, seed) for e, c, s, t, cost, seed in bboe]
+    make_db(main, bboe_loaded + [("hard", "gbrrt", 1, 1.0 + 0.01 * i, 50.0, str(100 + i)) for i in range(12)],
+            budget=20.0)
     make_db(ablation, bboe + [("hard", "bboe_no_strategy", 1, 1.0 + 0.01 * i, 50.0, str(200 + i)) for i in range(12)],
             budget=60.0)
     for path, name in ((main, "main_results"), (ablation, "ablation")):
@@ -381,12 +389,12 @@ def test_a_trial_shared_by_two_sweeps_serves_comparisons_in_either(tmp_path):
         con.commit()
         con.close()
     runs, _ = load_runs([main, ablation])
-    assert len(runs) == 36
+    assert len(runs) == 36  # bboe's 12 trials once each
     arms = arms_of(runs)
     a = arms[("hard", "bboe[k_bias=0.85]")]
-    assert a.sweeps == {"main_results", "ablation"} and a.budget == 20.0
-    assert verdict_of(compare("hard", "time", a, arms[("hard", "gbrrt")])) == CONFIRMED
-    assert verdict_of(compare("hard", "time", a, arms[("hard", "bboe_no_strategy")])) == CONFIRMED
+    assert list(a.per_sweep) == ["main_results", "ablation"] and a.budget == 20.0 and a.runs == 12
+    assert verdict_of(compare("hard", "time", arms[("hard", "gbrrt")], a)) == CONFIRMED  # main_results' copies
+    assert verdict_of(compare("hard", "time", a, arms[("hard", "bboe_no_strategy")])) == CONFIRMED  # the ablation's
     assert verdict_of(compare("hard", "time", arms[("hard", "gbrrt")], arms[("hard", "bboe_no_strategy")])) == NOT_EVALUATED
 
 

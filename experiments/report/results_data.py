@@ -30,9 +30,21 @@ class Run:
     # Connecting searches: when the trees first met (seam open); None when they never did, NaN when
     # the database predates the column.
     time_to_first_connection: float = None
-    # Every sweep the trial was found in (a trial shared by two manifests is one run of both);
-    # empty when no database names its manifest.
-    sweeps: frozenset = frozenset()
+    # The trial as each sweep it was found in ran it, {manifest name: (solved, time, cost, budget)}:
+    # a trial shared by two manifests ran twice, under two loads, so a comparison within one
+    # sweep reads that sweep's copy. Empty when no database names its manifest.
+    copies: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        if self.sweep and not self.copies:
+            self.copies = {self.sweep: self.outcome()}
+
+    def outcome(self):
+        return (self.solved, self.time, self.cost, self.budget)
+
+    @property
+    def sweeps(self):
+        return frozenset(self.copies)
 
 
 @dataclass
@@ -52,7 +64,8 @@ def load_runs(db_paths):
     """Runs of one or more results.db files, and the configuration labels in first-seen order.
     A trial is one run per (experiment, configuration, trial seed): a seed is derived from those
     and the trial index alone, so a second copy (another file, or another sweep under another
-    budget) is the same trial again and counts once, at the smallest budget it ran under."""
+    budget) is the same trial again and counts once, at the smallest budget it ran under. Each
+    sweep's own copy stays beside it (Run.copies), for comparisons within that sweep."""
     if isinstance(db_paths, str):
         db_paths = [db_paths]
     by_trial, order = {}, []
@@ -74,19 +87,22 @@ def load_runs(db_paths):
              first_connection) in rows:
             key = (experiment, config, seed)
             budget = budget if budget is not None else math.inf
-            found_in = frozenset([sweep] if sweep else [])
-            if key in by_trial:
-                kept = by_trial[key]
-                found_in |= kept.sweeps
-                if kept.budget <= budget:
-                    kept.sweeps = found_in
-                    continue
-            by_trial[key] = Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
-                                first if (solved and first is not None) else wall, cost if solved else None, seed or "",
-                                first_costs.get(run_id), budget, sweep,
-                                os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
-                                travel_time if solved else None, forward_nodes,
-                                float(first_connection) if first_connection is not None else None, found_in)
+            run = Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
+                      first if (solved and first is not None) else wall, cost if solved else None, seed or "",
+                      first_costs.get(run_id), budget, sweep,
+                      os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
+                      travel_time if solved else None, forward_nodes,
+                      float(first_connection) if first_connection is not None else None)
+            kept = by_trial.get(key)
+            if kept is None:
+                by_trial[key] = run
+                continue
+            copies = dict(kept.copies)
+            if sweep and (sweep not in copies or budget < copies[sweep][3]):
+                copies[sweep] = run.outcome()
+            if budget < kept.budget:
+                by_trial[key] = run
+            by_trial[key].copies = copies
     return list(by_trial.values()), order
 
 

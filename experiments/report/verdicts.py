@@ -18,8 +18,9 @@ A claim over several cells is refuted when any cell is; confirmed when every sep
 (and one is) and none lacks its data; not separable when no cell is separable; not evaluated
 when no cell has data; else inconclusive. A group of several worlds (the official tiers, the
 randomized groups) is tested world by world: Cochran-Mantel-Haenszel for success, van Elteren's
-stratified rank test for time and cost. Arms from different sweeps (manifests) are not
-compared: the cell is not evaluated, and says why. Arms run under different time limits are compared
+stratified rank test for time and cost. Arms are compared within one sweep (manifest), on that
+sweep's own copies of their runs; arms no sweep ran together are not compared: the cell is not
+evaluated, and says why. Arms run under different time limits are compared
 at the smaller one, run by run: a run solved after it counts as unsolved, whatever its own
 budget was."""
 
@@ -44,18 +45,32 @@ class Arm:
     times: list = None   # per run, None when unsolved
     costs: list = None
     budget: float = math.inf  # the smallest time limit among its runs
-    # The sweeps (manifests) that hold every one of its runs; None when unknown (published data,
-    # databases that do not name their manifest), empty when no sweep holds them all.
-    sweeps: frozenset = None
+    # {sweep (manifest): this arm as that sweep ran it}, in the order the sweeps were read; None
+    # when unknown (published data, databases that do not name their manifest).
+    per_sweep: dict = None
     strata: list = None  # per run, the world it ran in; None when unknown
 
     @classmethod
-    def of(cls, label, outcomes, sweeps=None, strata=None):
+    def of(cls, label, outcomes, per_sweep=None, strata=None):
         outcomes = [tuple(o) + (math.inf,) * (4 - len(o)) for o in outcomes]
         return cls(label, len(outcomes), sum(1 for s, _, _, _ in outcomes if s),
                    [t if s else None for s, t, _, _ in outcomes], [c if s else None for s, _, c, _ in outcomes],
-                   min((b for _, _, _, b in outcomes), default=math.inf), None if sweeps is None else frozenset(sweeps),
+                   min((b for _, _, _, b in outcomes), default=math.inf), per_sweep,
                    list(strata) if strata is not None else None)
+
+    @classmethod
+    def of_runs(cls, label, runs):
+        """An arm of loaded runs (results_data.Run): pooled, one run per trial, and as each sweep
+        that ran some of them ran them (each trial's copy in that sweep)."""
+        by_sweep = {}
+        for r in runs:
+            for sweep, outcome in r.copies.items():
+                outcomes, worlds = by_sweep.setdefault(sweep, ([], []))
+                outcomes.append(outcome)
+                worlds.append(r.experiment)
+        per_sweep = ({sweep: cls.of(label, outcomes, None, worlds) for sweep, (outcomes, worlds) in by_sweep.items()}
+                     if runs and all(r.copies for r in runs) else None)
+        return cls.of(label, [r.outcome() for r in runs], per_sweep, [r.experiment for r in runs])
 
     def censored_at(self, limit):
         """The same runs judged at budget `limit`: a solution found after it was not found. Run by
@@ -64,7 +79,7 @@ class Arm:
             return self
         keep = [t is not None and t <= limit for t in self.times]
         return Arm(self.label, self.runs, sum(keep), [t if k else None for t, k in zip(self.times, keep)],
-                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget), self.sweeps,
+                   [c if k else None for c, k in zip(self.costs, keep)], min(limit, self.budget), None,
                    self.strata)
 
     def describe(self):
@@ -118,17 +133,22 @@ def compare(group, metric, a, b, factor=1.0):
         missing = " and ".join(x for x, arm in (("a", a), ("b", b)) if arm is None)
         return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
     # Two sweeps differ in more than their planners (the load beside each trial, the budget,
-    # what else ran): a comparison holds within one sweep only.
-    if a.sweeps is not None and b.sweeps is not None and not (a.sweeps & b.sweeps):
-        return Cell(group, metric, "", f"not compared: arms from different sweeps, none holding both ({a.label}: "
-                    f"{', '.join(sorted(a.sweeps)) or 'several'}; {b.label}: {', '.join(sorted(b.sweeps)) or 'several'})",
-                    status=NOT_EVALUATED)
+    # what else ran): a comparison holds within one sweep, the first read that ran both arms,
+    # on that sweep's own copies of the runs.
+    sweep = ""
+    if a.per_sweep is not None and b.per_sweep is not None:
+        shared = [s for s in a.per_sweep if s in b.per_sweep]
+        if not shared:
+            return Cell(group, metric, "", f"not compared: arms from different sweeps, none ran both ({a.label}: "
+                        f"{', '.join(a.per_sweep)}; {b.label}: {', '.join(b.per_sweep)})", status=NOT_EVALUATED)
+        sweep = shared[0]
+        a, b = a.per_sweep[sweep], b.per_sweep[sweep]
     # Arms run under different budgets are compared at the smaller one.
     limit = min(a.budget, b.budget)
     a, b = a.censored_at(limit), b.censored_at(limit)
     word = {"success": "higher success than", "time": "faster than", "cost": "cheaper than"}[metric]
     text = f"{a.label} {word} {b.label}" if factor == 1.0 else f"{a.label} {factor:g}x faster than {b.label}"
-    cell = Cell(group, metric, text, f"{a.describe()}; {b.describe()}")
+    cell = Cell(group, metric, text, f"{a.describe()}; {b.describe()}" + (f" (sweep {sweep})" if sweep else ""))
     worlds = _shared_worlds(a, b)
     if worlds:
         cell.evidence += f" (stratified by world: {len(worlds)})"
@@ -249,7 +269,8 @@ def markdown(claims, title):
              f"across both directions of every tested cell of this report; at least {MIN_TRIALS} runs per arm; time and cost ranked with unsolved runs as "
              "+inf (Mann-Whitney U), success by Fisher's exact test, rates by an exact binomial test. "
              "Groups of several worlds are tested world by world (Cochran-Mantel-Haenszel for success, van Elteren for time "
-             "and cost). Each k_bias is judged on its own; arms from different sweeps are never compared; arms under different time limits "
+             "and cost). Each k_bias is judged on its own; arms are compared within one sweep, on its own runs (a trial two sweeps "
+             "share is read as the cell's sweep ran it), never across sweeps; arms under different time limits "
              "are compared at the smaller, run by run. "
              "A claim is refuted if any cell is, confirmed if every separable cell is and none lacks data, "
              "not separable if no cell is (all at 100 % or all at 0 %). "
@@ -271,17 +292,7 @@ def markdown(claims, title):
 
 def arms_of(runs):
     """{(group, config label): Arm} of loaded runs (results_data.load_runs)."""
-    outcomes, sweeps, worlds = {}, {}, {}
+    grouped = {}
     for r in runs:
-        key = (group_of(r.experiment), r.config)
-        outcomes.setdefault(key, []).append((r.solved, r.time, r.cost, r.budget))
-        sweeps.setdefault(key, []).append(r.sweeps)
-        worlds.setdefault(key, []).append(r.experiment)
-    return {key: Arm.of(key[1], values, sweeps_holding_all(sweeps[key]), worlds[key]) for key, values in outcomes.items()}
-
-
-def sweeps_holding_all(per_run):
-    """The sweeps that hold every run, from each run's set; None when a run names none."""
-    if any(not s for s in per_run):
-        return None
-    return frozenset.intersection(*per_run)
+        grouped.setdefault((group_of(r.experiment), r.config), []).append(r)
+    return {key: Arm.of_runs(key[1], in_arm) for key, in_arm in grouped.items()}

@@ -6,13 +6,12 @@
 STRICT_DIR and RELAXED_DIR are `bboe sweep` folders of experiments/dynobench_table.yaml (dynobench's
 own goal test, distance < 3e-2) and experiments/dynobench_table_relaxed.yaml (distance < 0.3).
 Cost is dynobench's unit, the trajectory's duration in seconds (the sum of the solution's
-segment durations, read from its solution file); times are to the first solution. The
+segment durations, as the sweep recorded it in travel_time); times are to the first solution. The
 reference columns are tests/data/dynobench/reference_solutions.csv (iDb-A*'s stored solutions:
 their cost and time stamp, measured on another machine)."""
 
 import argparse
 import csv
-import json
 import os
 import sys
 
@@ -30,19 +29,13 @@ def problem_of(label):
     return f"{system}_v0/{problem}"
 
 
-def duration_s(solution_file):
-    """dynobench's cost: the trajectory's duration, the sum of its segments' durations."""
-    with open(solution_file, encoding="utf-8") as f:
-        return sum(s["duration"] for s in json.load(f)["segments"])
-
-
 def load(results_dir):
     """{(problem, config): [(solved, time, duration_s or None)]}."""
     runs, _ = load_runs(os.path.join(results_dir, "results.db"))
     table = {}
     for r in runs:
-        duration = duration_s(r.solution_file) if r.solution_file else None
-        table.setdefault((problem_of(r.experiment), r.config), []).append((r.solved, r.time, duration))
+        # dynobench's cost: the trajectory's duration (the database's travel_time).
+        table.setdefault((problem_of(r.experiment), r.config), []).append((r.solved, r.time, r.travel_time))
     return table
 
 

@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "official"))
 
 from claims import paper_claims  # noqa: E402
 from figures import bubble_chart, cost_chart, distributions, success_over_time, vehicle_panels  # noqa: E402
-from verdicts import NOT_EVALUATED, arms_of, judge, markdown  # noqa: E402
+from verdicts import ACROSS_SWEEPS, NOT_EVALUATED, arms_of, judge, markdown  # noqa: E402
 from results_data import ABLATION_PLANNERS, DIFFICULTIES, VEHICLES, group_of, load_runs, summarise  # noqa: E402
 from tables import anytime_table, grid_table, row_table  # noqa: E402
 from official_claims import official_claims  # noqa: E402
@@ -124,9 +124,11 @@ def claims_for(runs):
     official = official_claims(runs) if any(r.sweep.startswith("official_table2") for r in runs) else []
     judged = judge(paper_claims(arms_of(runs)) + official)
     tested = [c for c in judged if c.verdict != NOT_EVALUATED]
-    skipped = len(judged) - len(tested)
-    line = (f"Skipped {skipped} claims these results hold no runs for (of {len(judged)}; the official Table II's "
-            f"{'included' if official else 'left out: no official_table2 sweep'}).")
+    untested = [c for c in judged if c.verdict == NOT_EVALUATED]
+    across = sum(any(cell.evidence.startswith(ACROSS_SWEEPS) for cell in c.cells) for c in untested)
+    line = (f"Skipped {len(untested)} claims of {len(judged)}: {len(untested) - across} hold no runs here, {across} only arms "
+            f"that no one sweep ran together (never pooled across sweeps); the official Table II's "
+            f"{'included' if official else 'left out: no official_table2 sweep'}.")
     return tested, line
 
 

@@ -158,19 +158,16 @@ def test_official_claims_read_the_published_counts():
 
 
 def test_dynobench_table_reads_durations_and_the_reference(tmp_path):
-    import json as json_module
-
     from dynobench_table import build, load, problem_of, reference
     assert problem_of("car1_v0_parallelpark_0") == "car1_v0/parallelpark_0"
     assert reference()["car1_v0/parallelpark_0"]["cost_s"] == "4.1"
     run_dir = tmp_path / "strict"
-    (run_dir / "solutions").mkdir(parents=True)
-    (run_dir / "solutions" / "a.json").write_text(json_module.dumps({"segments": [{"duration": 1.5}, {"duration": 2.0}]}))
+    run_dir.mkdir()
     make_db(str(run_dir / "results.db"), [("car1_v0_parallelpark_0", "bboe", 1, 0.4, 3.0, "1"),
                                           ("car1_v0_parallelpark_0", "bboe", 0, None, None, "2")])
     con = sqlite3.connect(str(run_dir / "results.db"))
-    con.execute("ALTER TABLE runs ADD COLUMN solution_file TEXT")
-    con.execute("UPDATE runs SET solution_file = 'solutions/a.json' WHERE solved = 1")
+    con.execute("ALTER TABLE runs ADD COLUMN travel_time REAL")
+    con.execute("UPDATE runs SET travel_time = 3.5 WHERE solved = 1")
     con.commit()
     con.close()
     strict = load(str(run_dir))
@@ -281,10 +278,16 @@ def test_hodges_lehmann_ratio_against_a_worked_example():
     # a / b over all 9 pairs of (1, 2, 3) and (2, 4, 6): 1/6 1/4 1/3 1/2 1/2 1/2 3/4 1 3/2.
     estimate, low, high = hodges_lehmann_ratio([1.0, 2.0, 3.0], [2.0, 4.0, 6.0])
     assert estimate == pytest.approx(0.5)
-    assert (low, high) == (pytest.approx(1 / 6), pytest.approx(1.5))  # 3 a side: the whole range
+    # 3 a side: C = floor(4.5 - 1.96 sqrt(9 * 7 / 12)) = 0, so no order statistic reaches 95 %.
+    assert (low, high) == (0.0, math.inf)
+    # 20 a side: C = floor(200 - 1.96 sqrt(400 * 41 / 12)) = 127, so the bounds are the 127th
+    # smallest and the 127th largest of the 400 ratios (Hollander and Wolfe's Moses interval).
     a, b = [0.5 * (i + 1) for i in range(20)], [float(i + 1) for i in range(20)]
+    ratios = sorted(x / y for x in a for y in b)
     estimate, low, high = hodges_lehmann_ratio(a, b)
-    assert estimate == pytest.approx(0.5, rel=0.05) and low < 0.5 < high < 1.0
+    assert estimate == pytest.approx(0.5, rel=0.05)
+    assert (low, high) == (pytest.approx(ratios[126]), pytest.approx(ratios[400 - 127]))
+    assert ratios[126] != ratios[127]  # one order statistic off would show
     # Unsolved runs (+inf): every ratio against them is 0, two of them tie at 1.
     assert hodges_lehmann_ratio([1.0] * 10, [math.inf] * 10)[0] == 0.0
     assert hodges_lehmann_ratio([math.inf] * 10, [math.inf] * 10)[0] == 1.0
@@ -330,6 +333,27 @@ def test_a_users_report_holds_only_the_claims_its_runs_test():
     assert skipped.startswith("Skipped ") and "no official_table2 sweep" in skipped and "\n" not in skipped
 
 
+def test_a_report_says_which_claims_it_refused_to_pool_across_sweeps():
+    from report import claims_for
+    from results_data import Run
+    runs = [Run("hard", config, config, {}, True, 0.1 + 0.01 * i, 50.0, str(i), budget=10.0, sweep=sweep)
+            for config, sweep in (("bboe_uni[k_bias=0.75]", "ablation"), ("gbrrt", "main_results")) for i in range(12)]
+    claims, skipped = claims_for(runs)
+    assert claims == []
+    assert skipped.startswith("Skipped 25 claims of 25: 24 hold no runs here, 1 only arms that no one sweep ran together")
+
+
+def test_the_cell_reads_the_shared_sweep_with_the_most_runs():
+    def in_sweeps(label, **times_by_sweep):
+        return Arm.of(label, [(True, 1.0, 1.0, 20.0)] * 20,
+                      {s: Arm.of(label, [(True, t, 1.0, 20.0) for t in ts]) for s, ts in times_by_sweep.items()})
+    few, many = [0.01 * (i + 1) for i in range(3)], [1.0 + 0.01 * i for i in range(20)]
+    a = in_sweeps("a", pilot=few, main=many)
+    b = in_sweeps("b", pilot=many[:3], main=few * 6 + few[:2])
+    cell = compare("g", "time", a, b)
+    assert "(sweep main)" in cell.evidence and verdict_of(cell) == REFUTED
+
+
 def test_holm_spans_the_whole_report_not_one_claim():
     # Two one-cell claims at p = 0.02: per claim each would be adjusted to 0.04 and confirmed;
     # over the report's four p-values the smaller is adjusted to 0.08.
@@ -351,6 +375,13 @@ def test_stratified_tests_against_worked_values():
     assert stratified_less_p([([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])]) == pytest.approx(stats.norm.sf(z))
     # Three such worlds: the weights cancel, z grows by sqrt(3).
     assert stratified_less_p([([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])] * 3) == pytest.approx(stats.norm.sf(z * math.sqrt(3)))
+    # Worlds of different sizes, with ties at +inf (unsolved runs), by hand:
+    #   a = (1, 2), b = (3): 2 pairs a < b, mean 1, variance 2 * 1 / 12 * 4 = 2/3, weight 1/4;
+    #   a = (1, inf), b = (2, inf, inf): 3 + 2 * 1/2 = 4 pairs, mean 3, the three infs tie
+    #   (t^3 - t = 24), variance 2 * 3 / 12 * (6 - 24 / 20) = 2.4, weight 1/6.
+    #   z = (1/4 + 1/6) / sqrt(2/3 / 16 + 2.4 / 36) = 1.26592, p = 0.102770.
+    worlds = [([1.0, 2.0], [3.0]), ([1.0, math.inf], [2.0, math.inf, math.inf])]
+    assert stratified_less_p(worlds) == pytest.approx(0.1027701, rel=1e-5)
 
 
 def test_a_tier_of_worlds_is_tested_world_by_world():
@@ -405,14 +436,18 @@ def test_shipped_reports_regenerate_byte_for_byte_and_a_changed_byte_fails(tmp_p
     make_db(str(results / "tiny" / "results.db"),
             [("hard", "bboe[k_bias=0.85]", 1, 0.1 * i, 50.0 + i, str(i)) for i in range(1, 11)]
             + [("hard", "gbrrt", 1, 0.3 * i, 52.0 + i, str(i)) for i in range(1, 11)])
-    reports = {"tiny_report": ["tiny"]}
+    reports = [shipped_reports.Shipped("tiny_report", ("tiny",))]
     assert shipped_reports.pack(str(paper), reports, str(results)) == 0
     assert shipped_reports.missing_sweeps(str(paper), reports) == []
-    assert shipped_reports.missing_sweeps(str(paper), {"other": ["absent"]}) == ["absent"]
+    assert shipped_reports.missing_sweeps(str(paper), [shipped_reports.Shipped("other", ("absent",))]) == ["absent"]
     assert shipped_reports.write_all(str(paper), reports) == 0
     summary = paper / "tiny_report" / "summary.md"
     assert "Data: tiny/results.db: 20 runs, 20 solved." in summary.read_text()
     assert shipped_reports.check_all(str(paper), reports) == 0
+    stale = paper / "tiny_report" / "success_old_group.png"
+    stale.write_bytes(b"a figure no report draws any more")
+    assert shipped_reports.check_all(str(paper), reports) == 1
+    assert shipped_reports.write_all(str(paper), reports) == 0 and not stale.exists()
     summary.write_bytes(summary.read_bytes() + b" ")
     assert shipped_reports.check_all(str(paper), reports) == 1
 

@@ -32,7 +32,7 @@ class Run:
     time_to_first_connection: float = None
     # The trial as each sweep it was found in ran it, {manifest name: (solved, time, cost, budget)}:
     # a trial shared by two manifests ran twice, under two loads, so a comparison within one
-    # sweep reads that sweep's copy. Empty when no database names its manifest.
+    # sweep reads that sweep's copy. A database that names no manifest is keyed by its path.
     copies: dict = field(default_factory=dict)
 
     def __post_init__(self):
@@ -85,7 +85,8 @@ def load_runs(db_paths):
         con.close()
         for (run_id, experiment, config, settings, solved, first, wall, cost, seed, budget, solution_file, travel_time, forward_nodes,
              first_connection) in rows:
-            key = (experiment, config, seed)
+            # A run without a seed cannot be matched to another copy of its trial: its own key.
+            key = (experiment, config, seed) if seed else (experiment, config, db_path, run_id)
             budget = budget if budget is not None else math.inf
             run = Run(experiment, config, config.split("[")[0], json.loads(settings or "{}"), bool(solved),
                       first if (solved and first is not None) else wall, cost if solved else None, seed or "",
@@ -93,13 +94,17 @@ def load_runs(db_paths):
                       os.path.join(os.path.dirname(db_path), solution_file) if solved and solution_file else "",
                       travel_time if solved else None, forward_nodes,
                       float(first_connection) if first_connection is not None else None)
+            # A database that does not name its manifest is a sweep of its own, never pooled
+            # into another's comparisons.
+            ran_in = sweep or db_path
+            run.copies = {ran_in: run.outcome()}
             kept = by_trial.get(key)
             if kept is None:
                 by_trial[key] = run
                 continue
             copies = dict(kept.copies)
-            if sweep and (sweep not in copies or budget < copies[sweep][3]):
-                copies[sweep] = run.outcome()
+            if ran_in not in copies or budget < copies[ran_in][3]:
+                copies[ran_in] = run.outcome()
             if budget < kept.budget:
                 by_trial[key] = run
             by_trial[key].copies = copies

@@ -97,8 +97,10 @@ def hodges_lehmann_ratio(a, b):
     d[np.isnan(d)] = 0.0  # inf - inf: two unsolved runs tie
     d.sort()
     n, m = len(a), len(b)
+    # Moses: the bounds are the C-th smallest and C-th largest differences (1-based), C the
+    # Mann-Whitney count at the 2.5 % point.
     k = math.floor(n * m / 2.0 - stats.norm.ppf(0.975) * math.sqrt(n * m * (n + m + 1) / 12.0))
-    low, high = (d[k], d[n * m - 1 - k]) if k >= 0 else (-math.inf, math.inf)
+    low, high = (d[k - 1], d[n * m - k]) if k >= 1 else (-math.inf, math.inf)
     return tuple(float(np.exp(x)) for x in (np.median(d), low, high))
 
 

@@ -33,6 +33,8 @@ from results_data import group_of, median
 
 CONFIRMED, REFUTED, INCONCLUSIVE, NOT_SEPARABLE, NOT_EVALUATED = (
     "confirmed", "refuted", "inconclusive", "not separable", "not evaluated")
+# How a cell whose arms no one sweep ran begins its evidence.
+ACROSS_SWEEPS = "not compared: arms from different sweeps"
 
 
 @dataclass
@@ -133,15 +135,16 @@ def compare(group, metric, a, b, factor=1.0):
         missing = " and ".join(x for x, arm in (("a", a), ("b", b)) if arm is None)
         return Cell(group, metric, "", f"no data ({missing})", status=NOT_EVALUATED)
     # Two sweeps differ in more than their planners (the load beside each trial, the budget,
-    # what else ran): a comparison holds within one sweep, the first read that ran both arms,
-    # on that sweep's own copies of the runs.
+    # what else ran): a comparison holds within one sweep, on that sweep's own copies of the
+    # runs: of the sweeps that ran both arms, the one with the most runs of the smaller arm,
+    # then the first read.
     sweep = ""
     if a.per_sweep is not None and b.per_sweep is not None:
         shared = [s for s in a.per_sweep if s in b.per_sweep]
         if not shared:
-            return Cell(group, metric, "", f"not compared: arms from different sweeps, none ran both ({a.label}: "
+            return Cell(group, metric, "", f"{ACROSS_SWEEPS}, none ran both ({a.label}: "
                         f"{', '.join(a.per_sweep)}; {b.label}: {', '.join(b.per_sweep)})", status=NOT_EVALUATED)
-        sweep = shared[0]
+        sweep = max(shared, key=lambda s: min(a.per_sweep[s].runs, b.per_sweep[s].runs))
         a, b = a.per_sweep[sweep], b.per_sweep[sweep]
     # Arms run under different budgets are compared at the smaller one.
     limit = min(a.budget, b.budget)

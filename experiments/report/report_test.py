@@ -466,3 +466,11 @@ def test_success_and_rate_cells_carry_their_effect_with_an_interval():
     none = Arm.of("none", [(False, None, None, 10.0)] * 20)
     # 0 of 20: Wilson's 95 % interval is [0, 0.161].
     assert rate("hard", none, 0.05).effect == "0 [0, 0.161]"
+
+
+def test_the_narrow_tier_claims_are_this_projects_not_the_papers():
+    from claims import NARROW, OURS, PAPER, paper_claims
+    narrow = [c for c in paper_claims({}) if {cell.group for cell in c.cells} <= set(NARROW)]
+    assert len(narrow) == 2
+    assert all(c.source == OURS and not c.source.startswith(PAPER) for c in narrow)
+

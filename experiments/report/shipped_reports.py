@@ -129,6 +129,7 @@ def write_all(paper, shipped):
                 for name, new in fresh.items():
                     os.replace(new, os.path.join(target, name))
             else:
+                os.makedirs(os.path.dirname(target), exist_ok=True)
                 os.replace(staged, target)
             print(target)
     return 0

@@ -48,12 +48,13 @@ class Shipped:
 
 CLAIMS_SWEEPS = ("main_results", "main_results_generated", "unicycle_car", "ablation_directionality_strategy",
                  "ablation_n", "narrow_tier")
-OFFICIAL_SWEEPS = ("official_table2", "official_table2_car_with_trailer", "official_table2_treaded")
+OFFICIAL_SWEEPS = ("official_table2", "official_table2_car_with_trailer", "official_table2_treaded",
+                   "official_table2_quadrotor")
 SHIPPED = ([Shipped(name, (name,)) for name in CLAIMS_SWEEPS + ("main_results_short", "randomized", "bundle_planners",
                                                                  "beyond_paper", "ompl_peers")]
            + [Shipped("claims", CLAIMS_SWEEPS),
               Shipped("official_benchmark/claims", OFFICIAL_SWEEPS),
-              Shipped("official_benchmark/side_by_side.md", OFFICIAL_SWEEPS + ("official_table2_quadrotor",),
+              Shipped("official_benchmark/side_by_side.md", OFFICIAL_SWEEPS,
                       os.path.join(ROOT, "experiments", "official", "side_by_side.py"), "dbs"),
               Shipped("dynobench_table.md", ("dynobench_table", "dynobench_table_relaxed"),
                       os.path.join(HERE, "dynobench_table.py"))])

@@ -474,3 +474,31 @@ def test_the_narrow_tier_claims_are_this_projects_not_the_papers():
     assert len(narrow) == 2
     assert all(c.source == OURS and not c.source.startswith(PAPER) for c in narrow)
 
+
+def test_paper_readme_states_the_verdicts_the_shipped_summaries_hold():
+    # Every row of the claim tables ("| claim | source | verdict | ...") of paper/README.md and
+    # paper/official_benchmark/README.md names a claim of a shipped summary, with its verdict.
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    verdicts = {}
+    for summary in ("paper/claims/summary.md", "paper/official_benchmark/claims/summary.md"):
+        with open(os.path.join(root, summary), encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("## ") and line.rstrip().endswith("**"):
+                    text, _, verdict = line[3:].rstrip().rpartition(": **")
+                    verdicts[text] = verdict.rstrip("*")
+    lines = []
+    for page in ("paper/README.md", "paper/official_benchmark/README.md"):
+        with open(os.path.join(root, page), encoding="utf-8") as f:
+            lines += f.read().splitlines() + [""]
+    rows, in_table = [], False
+    for line in lines:
+        if line.startswith("| claim | source | verdict |"):
+            in_table = True
+        elif not line.startswith("|"):
+            in_table = False
+        elif in_table and not line.startswith("|---"):
+            rows.append([cell.strip() for cell in line.strip("|").split(" | ")])
+    assert len(rows) >= 20
+    for claim, _, verdict, *_ in rows:
+        assert claim in verdicts, f"a README names a claim no shipped summary holds: {claim}"
+        assert verdict.strip("*") == verdicts[claim], f"{claim}: README says {verdict}, the summary {verdicts[claim]}"

@@ -7,6 +7,7 @@ add_subdirectory(drawing)
 add_subdirectory(bundle)
 add_subdirectory(planning)
 add_subdirectory(steering)
+add_subdirectory(optimization)
 add_subdirectory(smoothing)
 
 add_library(bboe_framework INTERFACE)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "framework/core/input_error.h"
+#include "framework/solution/solution_steps.h"
 
 namespace bboe {
 
@@ -177,17 +178,10 @@ Shooting rediscretised(const Shooting& free_time, int steps) {
   return fixed;
 }
 
-// Where the controls lead from `start` with the system's own step; false in `feasible` when a
-// control or a state leaves its bounds.
-State rollOut(const System& system, const State& start, const std::vector<Control>& controls, bool& feasible) {
-  State x = start;
-  feasible = true;
-  for (const Control& u : controls) {
-    feasible = feasible && system.controlInBounds(u);
-    x = system.step(x, u);
-    feasible = feasible && x.allFinite();
-  }
-  return x;
+// Every control within its bounds and every state it leads to finite.
+bool feasible(const System& system, const std::vector<Control>& controls, const std::vector<State>& states) {
+  return std::all_of(controls.begin(), controls.end(), [&](const Control& u) { return system.controlInBounds(u); }) &&
+         std::all_of(states.begin(), states.end(), [](const State& x) { return x.allFinite(); });
 }
 
 }  // namespace
@@ -213,17 +207,15 @@ OptimizedTrajectory optimizeTrajectory(const System& system, const State& start,
                                        const std::vector<Control>& controls, const TrajectoryOptimizerOptions& options) {
   OptimizedTrajectory result;
   result.controls = controls;
-  bool feasible = true;
-  result.goal_error = system.distance(rollOut(system, start, controls, feasible), goal);
+  Shooting free_time;
+  free_time.controls = controls;
+  free_time.states = stepStates(start, controls, system);
+  result.goal_error = system.distance(free_time.states.back(), goal);
   const int steps = static_cast<int>(controls.size());
   if (steps < 2) {
     result.why = "fewer than two steps: nothing to shorten";
     return result;
   }
-  Shooting free_time;
-  free_time.controls = controls;
-  free_time.states.push_back(start);
-  for (const Control& u : controls) free_time.states.push_back(system.step(free_time.states.back(), u));
   free_time.states.back() = goal;
   ++result.solves;
   if (!solve(system, free_time, true, options)) {
@@ -236,8 +228,9 @@ OptimizedTrajectory optimizeTrajectory(const System& system, const State& start,
     Shooting fixed = rediscretised(free_time, fewer);
     ++result.solves;
     if (!solve(system, fixed, false, options)) continue;
-    const double error = system.distance(rollOut(system, start, fixed.controls, feasible), goal);
-    if (feasible && error <= options.goal_tolerance) {
+    const std::vector<State> states = stepStates(start, fixed.controls, system);
+    const double error = system.distance(states.back(), goal);
+    if (feasible(system, fixed.controls, states) && error <= options.goal_tolerance) {
       result.controls = std::move(fixed.controls);
       result.improved = true;
       result.goal_error = error;

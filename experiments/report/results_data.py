@@ -42,10 +42,6 @@ class Run:
     def outcome(self):
         return (self.solved, self.time, self.cost, self.budget)
 
-    @property
-    def sweeps(self):
-        return frozenset(self.copies)
-
 
 @dataclass
 class Summary:
